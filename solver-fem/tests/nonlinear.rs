@@ -1,4 +1,4 @@
-//! The fully nonlinear self-similar solver `fem` (planar 15°–70°, cone 17.5°–65°). Constant
+//! The fully nonlinear self-similar solver `fem` (planar 15°–75°, cone 17.5°–70°). Constant
 //! velocity, gravity off: the flow is self-similar, so one solve per β gives every
 //! coefficient. A nonlinear solve takes 2–15 s in a debug test build on a shared 2-core
 //! machine (30°: ~60 surface iterations; 20°: ~200).
@@ -125,10 +125,10 @@ fn mesh_pool_and_cut_change_little() {
 
 /// Across its range the iteration converges to ε = 1e-4 (measured at default resolution:
 /// planar 15° in 148 on the fine mesh after the default one stalls (300 steps without halving the residual), 25° 145, 35° 50, 45° 27, 55° 27 after the continuation from
-/// 45° and 50°, 60° 25, 70° 25; cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29), and the energy
-/// balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25° +0.22 %, 35°
-/// 0.00 %, 45° −0.04 %, 55°–70° −0.03 %; cone 20° +0.72 %, 30° +0.23 %, 45° +0.01 %, 65°
-/// −0.03 %). Below 20° the jet at the cut is too thin for the jet block's resolution of its
+/// 45° and 50°, 60° 25, 70° 25, 75° 26; cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29, 70°
+/// 29), and the energy balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25°
+/// +0.22 %, 35° 0.00 %, 45° −0.04 %, 55°–70° −0.03 %, 75° −0.02 %; cone 20° +0.72 %, 30°
+/// +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %). Below 20° the jet at the cut is too thin for the jet block's resolution of its
 /// flux: the balance is off by −0.08 % (planar 15°) but +2.4 % (cone 17.5°): 5 % there.
 /// From 45° the peak pressure is at the keel (z_max/(Vt) = −1).
 #[test]
@@ -141,11 +141,13 @@ fn converges_across_its_range_with_the_energy_balanced() {
         ("planar", 55.0),
         ("planar", 60.0),
         ("planar", 70.0),
+        ("planar", 75.0),
         ("axisymmetric", 17.5),
         ("axisymmetric", 20.0),
         ("axisymmetric", 30.0),
         ("axisymmetric", 45.0),
         ("axisymmetric", 65.0),
+        ("axisymmetric", 70.0),
     ] {
         let r = FemNlSolver::new()
             .solve(&scenario(geometry, beta, "default", None), &mut NoProgress)
@@ -180,14 +182,19 @@ fn converges_across_its_range_with_the_energy_balanced() {
 
 /// The ends of the range on the coarse mesh (the TUI's and the fast sweeps' resolution):
 /// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 15°
-/// −0.10 %, +0.02 %; 70° +0.25 %, +0.08 %; cone 17.5° +0.07 %, +0.11 %; 65° +0.78 %, −0.06 %).
+/// −0.10 %, +0.02 %; 75° +0.49 %, +0.05 %; cone 17.5° +0.07 %, +0.11 %; 65° +0.78 %,
+/// −0.06 %; the cone at 70° stalls on the coarse mesh and is the default mesh's solution).
+/// The pressure peak at the keel converges slowly under refinement at the top of the range
+/// (default → fine: wedge 75° −0.83 %, cone 67.5° −1.6 %, 70° −2.2 %; the force ≤ 0.03 %):
+/// the keel is a corner of the flow, where the velocity vanishes like r^{π/(π/2+β) − 1}.
 #[test]
 fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
     for (geometry, beta) in [
         ("planar", 15.0),
-        ("planar", 70.0),
+        ("planar", 75.0),
         ("axisymmetric", 17.5),
         ("axisymmetric", 65.0),
+        ("axisymmetric", 70.0),
     ] {
         let solve_at = |resolution: &str| {
             FemNlSolver::new()
@@ -213,7 +220,7 @@ fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
 #[test]
 fn fallback_failure_and_cancellation() {
     let r = FemNlSolver::new()
-        .solve(&scenario("planar", 75.0, "default", None), &mut NoProgress)
+        .solve(&scenario("planar", 80.0, "default", None), &mut NoProgress)
         .unwrap();
     assert_eq!(r.solver, "fem");
     assert_eq!(r.diagnostics.values["nonlinear"], 0.0);
@@ -291,13 +298,15 @@ fn free_fall_report_is_complete() {
 /// Where the jet is cut does not matter: moving the cut from 1.2 |ST| (the Generalized
 /// Wagner spray root's distance from the keel) to 1.15 |ST| at 20° (a thin jet) and to
 /// 1.3 |ST| at 45° (a thick one, peak at the keel) changes C_p,max, z_max/(Vt) and the force
-/// by less than 0.5 % (measured +0.14 %, +0.34 %, +0.15 %; −0.00 %, 0.00 %, −0.08 %).
-/// Limits found: at 20° a cut at 1.25 |ST| stalls at a residual of 1.05e-4 and at 1.35 at
-/// 7e-4 (the jet there is too thin for the jet block); at 45° a cut at 1.4 |ST| moves the
-/// force by −0.55 %.
+/// by less than 0.5 % (measured +0.14 %, +0.34 %, +0.15 %; −0.00 %, 0.00 %, −0.08 %), and
+/// to 1.15 |ST| at 75° (the top of the range, where the residual leaves out 4 δ round the
+/// cut's corner: 0.00 %, 0.00 %, +0.02 %). Limits found: at 20° a cut at 1.25 |ST| stalls at
+/// a residual of 1.05e-4 and at 1.35 at 7e-4 (the jet there is too thin for the jet block);
+/// at 45° a cut at 1.4 |ST| moves the force by −0.55 %; at 75° the start with the cut at
+/// 1.25 |ST| or beyond folds.
 #[test]
 fn the_cut_changes_little_from_thin_to_thick_jets() {
-    for (beta, cut) in [(20.0, 1.15), (45.0, 1.3)] {
+    for (beta, cut) in [(20.0, 1.15), (45.0, 1.3), (75.0, 1.15)] {
         let s = scenario("planar", beta, "default", None);
         let near = coefficients(&FemNlSolver::new().solve(&s, &mut NoProgress).unwrap());
         let far = coefficients(
@@ -362,4 +371,32 @@ fn a_stalled_mesh_is_refined_and_says_so() {
     }
     let thirty = solve(30.0, "default", None);
     assert_eq!(thirty.diagnostics.values["mesh_refined"], 0.0);
+}
+
+/// A surface that meets ε where the residual is checked can still be wrong: the cone at 70°
+/// with the jet cut at 1.25 |ST| converges on the default mesh (residual 3e-5) to a flow
+/// whose force is −3.4 ρV⁴t² and whose energy balance is off by +1900 %. The energy guard
+/// turns that into a failed attempt, so what comes back is either a flow that balances
+/// (from the next finer mesh) and agrees with the default cut's force to 1 %, or a
+/// `Failed` error that names the energy balance; never the broken flow.
+#[test]
+fn a_converged_but_unbalanced_flow_is_not_reported() {
+    let s = scenario("axisymmetric", 70.0, "default", None);
+    let reference = coefficients(&FemNlSolver::new().solve(&s, &mut NoProgress).unwrap());
+    match FemNlSolver::with_cut(1.25).solve(&s, &mut NoProgress) {
+        Ok(r) => {
+            let v = &r.diagnostics.values;
+            assert!(
+                v["energy_balance"].abs() < 1e-2,
+                "{:+.4}",
+                v["energy_balance"]
+            );
+            let d = coefficients(&r)[2] / reference[2] - 1.0;
+            assert!(d.abs() < 1e-2, "force against the default cut {d:+.4}");
+        }
+        Err(SolverError::Failed { message, .. }) => {
+            assert!(message.contains("energy balance"), "{message}")
+        }
+        Err(e) => panic!("unexpected {e:?}"),
+    }
 }

@@ -91,7 +91,18 @@ pub(crate) struct Problem {
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum IterationError {
     Fem(FemError),
-    NotConverged { iterations: usize, residual: f64 },
+    NotConverged {
+        iterations: usize,
+        residual: f64,
+    },
+    /// The iteration met ε, but the flow breaks the energy balance (E1) of the wall loads
+    /// (a surface that satisfies the conditions where they are checked and is wrong
+    /// elsewhere, e.g. at the cut).
+    Unphysical {
+        iterations: usize,
+        residual: f64,
+        energy_defect: f64,
+    },
     Cancelled,
 }
 
@@ -229,10 +240,18 @@ fn surface_state(b: &super::blocks::Blocks) -> Vec<f64> {
         .collect()
 }
 
-/// Depth of the Anderson acceleration (past steps kept).
 /// Steps over which a converging residual halves at least (else: a stall).
 const STALL_WINDOW: usize = 300;
+/// Depth of the Anderson acceleration (past steps kept).
 const ANDERSON_DEPTH: usize = 5;
+
+/// The residual leaves out the surface within this many jet thicknesses δ of the cut's
+/// corner J. Measured: the defect where the imposed thin-jet profile meets the surface
+/// stays at 2e-4 to 5e-4 on the edge next to J at 60°–70°, and at 9.8e-4 (default mesh) and
+/// 8.9e-4 (fine) about 3.5 δ from J at 75°, while the rest of the surface converges; with
+/// 4 δ the wedge at 72.5°–75° and the cone at 67.5°–70° converge in 24–29 steps. The
+/// cut-independence tests check that this does not hide an error of the surface.
+const CUT_CORNER_THICKNESSES: f64 = 4.0;
 
 /// Anderson acceleration (type II) of a fixed-point iteration x ↦ G(x): from the last m
 /// residuals f = G(x) − x, the combination minimising |f − ΔF γ| (least squares, normal
@@ -410,13 +429,13 @@ pub(crate) fn iterate(
                 (wn / qq.max(1e-12)).abs()
             })
             .collect();
-        // The edges within two jet thicknesses of the cut's corner J (at least the last one)
-        // are left out: there the thin-jet profile imposed on the cut meets the surface,
-        // a local defect of the cut model, not of the surface (measured: it stays at
-        // 2e-4 to 5e-4 on the edge next to J at 60-70 degrees while the rest converges).
+        // The edges within CUT_CORNER_THICKNESSES jet thicknesses of the cut's corner J (at
+        // least the last one) are left out: there the thin-jet profile imposed on the cut
+        // meets the surface, a local defect of the cut model, not of the surface.
         let near_cut = |e: usize| {
             let a = x[2 * e];
-            e + 1 == j / 2 || (a[0] - x[j][0]).hypot(a[1] - x[j][1]) < 2.0 * b.delta_cut
+            e + 1 == j / 2
+                || (a[0] - x[j][0]).hypot(a[1] - x[j][1]) < CUT_CORNER_THICKNESSES * b.delta_cut
         };
         residual = edge_residual
             .iter()

@@ -128,6 +128,13 @@ fn continued_surface(
     pts
 }
 
+/// The largest energy defect (E1) a converged solution may have: measured across the range
+/// it is at most 2.4 % (the cone at 17.5°), while a surface that is wrong at the cut (the
+/// cone at 70° with the cut at 1.25 |ST| meets ε with C_F = −3.4) breaks it by orders of
+/// magnitude. Such a solution is a failure of the iteration, and the next mesh or the
+/// continuation in β is tried.
+const ENERGY_GUARD: f64 = 0.05;
+
 /// A converged solution at a neighbouring deadrise, to start from.
 #[derive(Debug, Clone)]
 pub(crate) struct Neighbour {
@@ -179,6 +186,14 @@ pub(crate) fn solve_nonlinear(
     let flow = iterate(&problem, &start, progress)?;
     let (a, mult) = wedge::weight_exponent_and_multiplier(setup.geometry);
     let loads = wall_loads(&flow.mesh, &flow.phi, weight, mult, a, r0)?;
+    let energy_defect = loads.energy_defect();
+    if !(energy_defect.abs() <= ENERGY_GUARD) {
+        return Err(IterationError::Unphysical {
+            iterations: flow.iterations,
+            residual: flow.residual,
+            energy_defect,
+        });
+    }
     Ok(NonlinearSolution {
         flow,
         loads,
@@ -272,21 +287,21 @@ pub(crate) fn as_similarity_flow(
 
 const NAME: &str = "fem";
 const DESCRIPTION: &str = "Q8 finite elements: fully nonlinear self-similar entry (free-surface \
-shape iterated to ε = 1e-4, jet cut where thin; wedge 15°–70°, cone 17.5°–65°), quasi-similar \
+shape iterated to ε = 1e-4, jet cut where thin; wedge 15°–75°, cone 17.5°–70°), quasi-similar \
 body motion; outside that range the Generalized Wagner solution of fem-gwm";
 
 /// The deadrise range, in degrees, where the nonlinear iteration converges to ε at every
-/// resolution (wedge 15°–70°, cone 17.5°–65°; the tests sweep them). Below, the jet is too
+/// resolution (wedge 15°–75°, cone 17.5°–70°; the tests sweep them). Below, the jet is too
 /// thin for the jet block at these densities: the wedge at 12° and the cone at 16° (coarse)
-/// stall near 1e-2, at 5°–7.5° the first grid folds at the keel. Above, the wedge stalls at
-/// 1e-3 at 75° (72.5° on the coarse mesh) and the cone just above ε at 70°. Some angles
-/// inside need the continuation in β (the wedge at 55°, whose Generalized Wagner start
-/// folds in the first steps). Outside, the Generalized Wagner solution is reported, with a
-/// warning.
+/// stall near 1e-2, at 5°–7.5° the first grid folds at the keel. Above, the wedge at 77.5°
+/// and the cone at 72.5° diverge from their Generalized Wagner start and from their
+/// neighbour's surface: the warm-started jet folds near the cut. Some angles inside need the
+/// continuation in β (the wedge at 55°, whose Generalized Wagner start folds in the first
+/// steps). Outside, the Generalized Wagner solution is reported, with a warning.
 pub fn nonlinear_range_deg(geometry: Geometry) -> Option<(f64, f64)> {
     match geometry {
-        Geometry::Planar => Some((15.0, 70.0)),
-        Geometry::Axisymmetric => Some((17.5, 65.0)),
+        Geometry::Planar => Some((15.0, 75.0)),
+        Geometry::Axisymmetric => Some((17.5, 70.0)),
     }
 }
 
@@ -644,6 +659,32 @@ impl FemNlSolver {
                 d.values
                     .insert("free_surface_tolerance_eps".into(), self.epsilon);
                 failed(NAME, format!("nonlinear free-surface solve: {e}"), d)
+            }
+            IterationError::Unphysical {
+                iterations,
+                residual,
+                energy_defect,
+            } => {
+                let mut d = Diagnostics {
+                    iterations: iterations as u64,
+                    residual: Some(residual),
+                    ..Diagnostics::default()
+                };
+                d.values
+                    .insert("free_surface_tolerance_eps".into(), self.epsilon);
+                d.values.insert("energy_defect".into(), energy_defect);
+                failed(
+                    NAME,
+                    format!(
+                        "nonlinear free-surface iteration met ε = {:.1e} in {iterations} \
+                         iterations, but its flow breaks the energy balance by {:.1} % \
+                         (more than {:.0} %)",
+                        self.epsilon,
+                        100.0 * energy_defect,
+                        100.0 * ENERGY_GUARD
+                    ),
+                    d,
+                )
             }
             IterationError::NotConverged {
                 iterations,

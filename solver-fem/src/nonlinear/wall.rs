@@ -43,6 +43,20 @@ pub(crate) struct WallLoads {
     pub(crate) flux_rate: f64,
 }
 
+impl WallLoads {
+    /// The relative defect of (E1), (C_F − kinetic − flux)/C_F: zero for an exact flow,
+    /// small for a converged one (≤ 0.5 % from 22.5° on the wedge); 1 when C_F ≤ 0 (a
+    /// falling body pushes the water down, so the force of a correct flow is positive).
+    pub(crate) fn energy_defect(&self) -> f64 {
+        let c_f = self.force_coefficient;
+        if c_f > 0.0 {
+            (c_f - self.kinetic_rate - self.flux_rate) / c_f
+        } else {
+            1.0
+        }
+    }
+}
+
 fn p_hat(phi: f64, x: [f64; 2], g: [f64; 2]) -> f64 {
     -(phi - (x[0] * g[0] + x[1] * g[1]) + 0.5 * (g[0] * g[0] + g[1] * g[1]))
 }
