@@ -187,7 +187,8 @@ pub(crate) fn solve_nonlinear(
     let (a, mult) = wedge::weight_exponent_and_multiplier(setup.geometry);
     let loads = wall_loads(&flow.mesh, &flow.phi, weight, mult, a, r0)?;
     let energy_defect = loads.energy_defect();
-    if !(energy_defect.abs() <= ENERGY_GUARD) {
+    // A NaN defect fails too.
+    if energy_defect.is_nan() || energy_defect.abs() > ENERGY_GUARD {
         return Err(IterationError::Unphysical {
             iterations: flow.iterations,
             residual: flow.residual,
