@@ -5,6 +5,7 @@ mod tui_common;
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use solver_analytic::AnalyticSolver;
+use splashlab::tui::full_run::FullRun;
 use splashlab::tui::state::{Field, Mode, PromptKind, SolverState};
 use splashlab::tui::worker::JobEnd;
 use splashlab::tui::{apply_effects, update, Effect, Msg, Worker, WorkerMsg};
@@ -364,7 +365,13 @@ fn run_to_end(s: &mut splashlab::tui::TuiState, solver: Arc<dyn Solver>, effects
         panic!("no job started")
     };
     let mut worker = Worker::new();
-    worker.start(job, solver, s.scenario.clone(), HashMap::new());
+    worker.start(
+        job,
+        solver,
+        FullRun::Study,
+        s.scenario.clone(),
+        HashMap::new(),
+    );
     let deadline = Instant::now() + Duration::from_secs(30);
     while s.is_running() {
         let m = worker
@@ -464,7 +471,13 @@ fn esc_cancels_the_worker_through_the_progress_callback() {
         panic!()
     };
     let mut worker = Worker::new();
-    worker.start(job, Arc::new(Slow), s.scenario.clone(), HashMap::new());
+    worker.start(
+        job,
+        Arc::new(Slow),
+        FullRun::Study,
+        s.scenario.clone(),
+        HashMap::new(),
+    );
     // Progress arrives while it runs.
     let m = worker.rx.recv_timeout(Duration::from_secs(5)).unwrap();
     assert!(matches!(m, WorkerMsg::Progress { .. }), "{m:?}");

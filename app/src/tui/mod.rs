@@ -11,7 +11,9 @@
 //! progress messages over SSH costs at most 30 frames a second.
 
 pub mod effect;
+pub mod full_run;
 pub mod log_tab;
+pub mod playback;
 pub mod state;
 pub mod update;
 pub mod view;
@@ -77,6 +79,12 @@ pub fn initial_state(
         preview,
     )?;
     state.monochrome = monochrome();
+    state.costs = app
+        .registry
+        .entries()
+        .iter()
+        .map(|e| (e.solver.name().to_string(), e.solver.capabilities().cost))
+        .collect();
     state.log.db = log_db;
     // The dive of `--dive`: it decides whether the hand advice applies, so the preview is
     // recomputed about it.
@@ -204,7 +212,7 @@ pub fn apply_effects(state: &mut TuiState, app: &App, worker: &mut Worker, effec
                         .filter(|(k, _)| k.starts_with(&prefix))
                         .map(|(k, v)| (k.clone(), v.clone()))
                         .collect();
-                    worker.start(job, s, state.scenario.clone(), cached);
+                    worker.start(job, s, state.full_run(), state.scenario.clone(), cached);
                 }
                 Err(e) => state.job = state::SolverState::Error(e.to_string()),
             },
@@ -218,7 +226,15 @@ pub fn apply_effects(state: &mut TuiState, app: &App, worker: &mut Worker, effec
                     })
                     .and_then(|text| write_file(&path, &text))
                     .map(|shown| {
-                        if state.full_complete() {
+                        if let (true, Some(scope)) =
+                            (state.full_complete(), state.full_run().scope_text())
+                        {
+                            // A batch run solved the shown angle alone.
+                            format!(
+                                "{shown} ({}: {scope}, the other angles' columns are empty)",
+                                state.solver_name
+                            )
+                        } else if state.full_complete() {
                             shown
                         } else {
                             // Say why the full solver's columns are empty rather than let them

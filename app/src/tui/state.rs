@@ -4,7 +4,7 @@
 //! Everything here is plain data and pure functions of it, so that [`super::update`] and
 //! [`super::view`] can be tested without a terminal.
 
-use splashlab_api::{fields, DeadriseAngle, Geometry, NoProgress, Solver, SplashReport};
+use splashlab_api::{fields, Cost, DeadriseAngle, Geometry, NoProgress, Solver, SplashReport};
 use splashlab_coach::dive::{DiveCode, EntryOrientation};
 use splashlab_coach::log::model::Attempt;
 use splashlab_coach::log::stats::Stats;
@@ -18,6 +18,9 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+use super::full_run::FullRun;
+use super::playback::{self, Playback};
 
 /// The smallest terminal the layout is designed for.
 pub const MIN_WIDTH: u16 = 80;
@@ -325,15 +328,18 @@ pub enum Status {
         solver: String,
         fraction: f64,
         for_shown: bool,
+        run: FullRun,
     },
     /// Every full-solver result of the shown scenario is there.
     Done {
         solver: String,
         cached: bool,
+        run: FullRun,
     },
     /// The full solver has not run for the shown scenario.
     NotRun {
         solver: String,
+        run: FullRun,
     },
     Cancelled {
         solver: String,
@@ -351,20 +357,41 @@ impl Status {
                 solver,
                 fraction,
                 for_shown,
+                run,
             } => format!(
                 "running {solver} {:.0}%{} · Esc cancels",
                 fraction * 100.0,
-                if *for_shown {
-                    ""
-                } else {
-                    " for the previous scenario"
+                match (for_shown, run) {
+                    (false, _) => " for the previous scenario".to_string(),
+                    (true, FullRun::Study) => String::new(),
+                    (true, FullRun::Shown { resolution }) => {
+                        format!(" · this scenario, {}", resolution.name())
+                    }
                 }
             ),
-            Status::Done { solver, cached } => format!(
-                "✓ {solver}: done for this scenario{}",
+            Status::Done {
+                solver,
+                cached,
+                run,
+            } => format!(
+                "✓ {solver}: done for this scenario{}{}",
+                match run {
+                    FullRun::Study => String::new(),
+                    FullRun::Shown { resolution } => {
+                        format!(" only, at {} resolution", resolution.name())
+                    }
+                },
                 if *cached { " (cached)" } else { "" }
             ),
-            Status::NotRun { solver } => format!("○ {solver}: not run for this scenario — Enter"),
+            Status::NotRun { solver, run } => format!(
+                "○ {solver}: not run for this scenario — Enter{}",
+                match run {
+                    FullRun::Study => String::new(),
+                    FullRun::Shown { resolution } => {
+                        format!(" (this one only, {})", resolution.name())
+                    }
+                }
+            ),
             Status::Cancelled { solver } => format!("○ {solver}: cancelled — Enter runs it again"),
             Status::Failed { solver, error } => format!("✗ {solver} failed: {error}"),
         }
@@ -392,7 +419,8 @@ pub struct Preview {
     pub error: Option<String>,
 }
 
-/// What the full solver gave for the current scenario (when every study angle is cached).
+/// What the full solver gave for the current scenario (when every study angle is cached, or a
+/// batch solver's report of the scenario alone is).
 #[derive(Debug, Clone)]
 pub struct FullView {
     pub solver: String,
@@ -402,6 +430,8 @@ pub struct FullView {
     pub advice: Option<Recommendation>,
     /// `Advice::validity` of the full solver's report (known once the advice is).
     pub validity: Option<ValidityWarning>,
+    /// What the run solved: the study, or (a batch solver) this scenario alone.
+    pub run: FullRun,
 }
 
 /// The full solver's advice for a plan, as the worker sends it and the cache keeps it.
@@ -467,6 +497,9 @@ pub struct TuiState {
     pub mode: Mode,
     pub show_table1: bool,
     pub solvers: Vec<String>,
+    /// The solvers' costs by name, from the registry: a batch solver's full run is the shown
+    /// scenario alone ([`FullRun`]). A name missing here counts as interactive.
+    pub costs: HashMap<String, Cost>,
     pub solver_name: String,
     pub preview_solver: Option<Arc<dyn Solver>>,
     pub preview: Preview,
@@ -504,6 +537,9 @@ pub struct TuiState {
     /// a burst of keys costs one preview per frame. Tests leave it off: the preview is synchronous.
     pub defer_preview: bool,
     pub preview_pending: bool,
+    /// The Entry view's instant (`[` `]` Home End): a snapshot of the report it was chosen for;
+    /// `None` (and any other report) is the end of the entry.
+    pub playback: Option<Playback>,
 }
 
 impl TuiState {
@@ -528,6 +564,7 @@ impl TuiState {
             mode: Mode::Normal,
             show_table1: false,
             solvers,
+            costs: HashMap::new(),
             solver_name,
             preview_solver,
             preview: Preview::default(),
@@ -549,6 +586,7 @@ impl TuiState {
             log: Default::default(),
             defer_preview: false,
             preview_pending: false,
+            playback: None,
         };
         s.refresh();
         Ok(s)
@@ -653,6 +691,7 @@ impl TuiState {
     /// What the status line says: about the scenario on screen, never about an earlier one.
     pub fn status(&self) -> Status {
         let solver = self.solver_name.clone();
+        let run = self.full_run();
         if let SolverState::Running {
             solver, fraction, ..
         } = &self.job
@@ -661,12 +700,17 @@ impl TuiState {
                 solver: solver.clone(),
                 fraction: *fraction,
                 for_shown: self.job_key.as_deref() == Some(self.shown_key().as_str()),
+                run: FullRun::of(self.cost(solver), &self.scenario),
             };
         }
         if self.full_complete() {
             let cached = matches!(&self.job, SolverState::Done { cached: true, .. })
                 && self.job_key.as_deref() == Some(self.shown_key().as_str());
-            return Status::Done { solver, cached };
+            return Status::Done {
+                solver,
+                cached,
+                run,
+            };
         }
         let this_scenario = self.job_key.as_deref() == Some(self.shown_key().as_str());
         match &self.job {
@@ -675,8 +719,27 @@ impl TuiState {
                 solver,
                 error: error.clone(),
             },
-            _ => Status::NotRun { solver },
+            _ => Status::NotRun { solver, run },
         }
+    }
+
+    /// The cost of the solver named `name` ([`Cost::Interactive`] when the registry did not say).
+    pub fn cost(&self, name: &str) -> Cost {
+        self.costs.get(name).copied().unwrap_or(Cost::Interactive)
+    }
+
+    /// What Enter runs with the full solver for the scenario on screen.
+    pub fn full_run(&self) -> FullRun {
+        FullRun::of(self.cost(&self.solver_name), &self.scenario)
+    }
+
+    /// [`cache_key`] of the full solver's report of the scenario on screen (at the resolution its
+    /// run uses).
+    pub fn shown_full_key(&self) -> String {
+        cache_key(
+            &self.solver_name,
+            &self.full_run().shown_plan(&self.scenario),
+        )
     }
 
     /// [`advice_key`] of the scenario on screen with the full solver.
@@ -751,6 +814,7 @@ impl TuiState {
                 {
                     self.solver_name = name;
                     self.field_error = None;
+                    self.playback = None;
                     self.refresh_full();
                 }
                 return;
@@ -852,8 +916,9 @@ impl TuiState {
     /// Recomputes the preview (now, or at the next [`TuiState::flush_preview`] when deferred) and
     /// the full view for the current scenario.
     pub fn refresh(&mut self) {
-        // Another scenario's advice starts at its first line: what to do.
+        // Another scenario's advice starts at its first line: what to do; its entry at the end.
         self.palm_scroll = 0;
+        self.playback = None;
         if self.defer_preview {
             self.preview_pending = true;
         } else {
@@ -874,7 +939,23 @@ impl TuiState {
     /// The full view from the cache, if every study angle of this scenario has been solved.
     /// The study's angles are looked up as the worker solved them ([`full_run_plans`]).
     pub fn refresh_full(&mut self) {
+        let run = self.full_run();
         let solver = &self.solver_name;
+        if let FullRun::Shown { .. } = run {
+            // A batch run: the shown scenario's report alone, its validity from the report (the
+            // advice, which gives it otherwise, stays the preview's).
+            let key = cache_key(solver, &run.shown_plan(&self.scenario));
+            self.full = self.cache.get(&key).cloned().map(|r| FullView {
+                solver: solver.clone(),
+                study: vec![],
+                at_80_m: None,
+                validity: splashlab_coach::validity::check(self.scenario.scenario(), &r),
+                report: Some(r),
+                advice: None,
+                run,
+            });
+            return;
+        }
         let study: Option<Vec<(f64, f64)>> = full_run_plans(&self.scenario)
             .iter()
             .filter(|(d, _)| study_angles().contains(d))
@@ -896,6 +977,7 @@ impl TuiState {
             report: self.cache.get(&key).cloned(),
             validity: advice.as_ref().and_then(|a| a.validity.clone()),
             advice: advice.map(|a| a.recommendation),
+            run,
         });
     }
 
@@ -903,9 +985,7 @@ impl TuiState {
     /// preview's), with the solver that gave it.
     pub fn shown_validity(&self) -> Option<(&str, &ValidityWarning)> {
         match &self.full {
-            Some(f) if f.report.is_some() && f.advice.is_some() => {
-                f.validity.as_ref().map(|w| (f.solver.as_str(), w))
-            }
+            Some(f) if self.full_complete() => f.validity.as_ref().map(|w| (f.solver.as_str(), w)),
             _ => self
                 .preview
                 .validity
@@ -914,11 +994,12 @@ impl TuiState {
         }
     }
 
-    /// True when the full solver has everything for the current scenario.
+    /// True when the full solver has everything its run gives for the current scenario (a batch
+    /// run gives no advice).
     pub fn full_complete(&self) -> bool {
         self.full
             .as_ref()
-            .is_some_and(|f| f.report.is_some() && f.advice.is_some())
+            .is_some_and(|f| f.report.is_some() && (f.advice.is_some() || !f.run.advises()))
     }
 
     /// The report shown in the entry and palm views: the full solver's when computed, else the
@@ -933,6 +1014,58 @@ impl TuiState {
             .report
             .as_ref()
             .map(|r| (self.preview.solver.as_str(), r))
+    }
+
+    /// Which report [`TuiState::shown_report`] is: the full solver's or the preview's, with the
+    /// cache key of the plan it solved (what a [`Playback`] was chosen for).
+    pub fn shown_report_id(&self) -> Option<String> {
+        match &self.full {
+            Some(f) if f.report.is_some() => Some(format!(
+                "full|{}",
+                cache_key(&f.solver, &f.run.shown_plan(&self.scenario))
+            )),
+            _ => self.preview.report.as_ref().map(|_| {
+                format!(
+                    "preview|{}",
+                    cache_key(&self.preview.solver, &self.scenario)
+                )
+            }),
+        }
+    }
+
+    /// The Entry view's instant: an index into [`playback::moments`] of the shown report (its
+    /// last, the end of the entry, unless a snapshot was chosen for this very report).
+    pub fn playback_index(&self) -> usize {
+        let Some((_, r)) = self.shown_report() else {
+            return 0;
+        };
+        let last = playback::moments(r).len().saturating_sub(1);
+        match &self.playback {
+            Some(p) if Some(&p.report) == self.shown_report_id().as_ref() => p.index.min(last),
+            _ => last,
+        }
+    }
+
+    /// A playback key in the Entry view: the next, previous, first or last instant of the shown
+    /// report, clamped at the ends. Without snapshots there is only the end, and a message says so.
+    pub fn step_playback(&mut self, step: playback::Step) {
+        let Some((solver, r)) = self.shown_report() else {
+            self.notify("no result to step through yet", false);
+            return;
+        };
+        let count = playback::moments(r).len();
+        if count < 2 {
+            let text =
+                format!("{solver} gave no snapshots in time: only the end of the entry to show");
+            self.notify(text, false);
+            return;
+        }
+        let index = playback::step(self.playback_index(), count, step);
+        // The end is the default: stored as none, so that it is what any other report shows.
+        self.playback = (index + 1 < count)
+            .then(|| self.shown_report_id())
+            .flatten()
+            .map(|report| Playback { report, index });
     }
 
     pub fn shown_advice(&self) -> Option<(&str, &Recommendation)> {

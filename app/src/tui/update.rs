@@ -5,7 +5,8 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::path::PathBuf;
 
 pub use super::effect::Effect;
-use super::state::{Field, Mode, PromptKind, SolverState, TuiState};
+use super::playback::Step;
+use super::state::{Field, Mode, PromptKind, SolverState, Tab, TuiState};
 use super::worker::{JobEnd, WorkerMsg};
 
 /// What happened.
@@ -43,6 +44,10 @@ fn on_worker(state: &mut TuiState, msg: WorkerMsg) {
     match msg {
         // Results are kept even from an abandoned job: they are valid for their scenario.
         WorkerMsg::Report { key, report, .. } => {
+            // A new report of the scenario on screen is drawn from its end.
+            if key == state.shown_full_key() {
+                state.playback = None;
+            }
             state.cache.insert(key, *report);
             state.refresh_full();
         }
@@ -181,9 +186,15 @@ fn on_edit_key(state: &mut TuiState, key: KeyEvent) -> Vec<Effect> {
 fn on_normal_key(state: &mut TuiState, key: KeyEvent) -> Vec<Effect> {
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     let field = state.focused();
-    if state.tab == super::state::Tab::Log {
+    if state.tab == Tab::Log {
         if let Some(effects) = super::log_tab::on_key(state, key) {
             return effects;
+        }
+    }
+    if state.tab == Tab::Entry {
+        if let Some(step) = playback_step(key.code) {
+            state.step_playback(step);
+            return vec![];
         }
     }
     match key.code {
@@ -243,6 +254,19 @@ fn on_normal_key(state: &mut TuiState, key: KeyEvent) -> Vec<Effect> {
         _ => {}
     }
     vec![]
+}
+
+/// The Entry view's playback keys: `[` `]` one snapshot back / forward, Home End (or `{` `}`,
+/// for terminals that send no Home or End) the first / the end of the entry. Plain characters
+/// that every terminal sends, and none of them types a number.
+fn playback_step(code: KeyCode) -> Option<Step> {
+    match code {
+        KeyCode::Char('[') => Some(Step::Back),
+        KeyCode::Char(']') => Some(Step::Forward),
+        KeyCode::Home | KeyCode::Char('{') => Some(Step::First),
+        KeyCode::End | KeyCode::Char('}') => Some(Step::Last),
+        _ => None,
+    }
 }
 
 /// A leading `~` or `~/` is the home directory, as in a shell.

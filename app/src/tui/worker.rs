@@ -11,7 +11,8 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use super::state::{advice_key, cache_key, full_run_plans, FullAdvice};
+use super::full_run::FullRun;
+use super::state::{advice_key, cache_key, FullAdvice};
 
 /// Progress messages are sent at most this often (the UI redraws at ≤ 30 frames per second).
 const PROGRESS_INTERVAL: Duration = Duration::from_millis(33);
@@ -69,13 +70,14 @@ impl Worker {
         }
     }
 
-    /// Starts job `job`: `scenario` at the study's angles (the chart's held nose) and its own,
-    /// then the palm advice.
+    /// Starts job `job`: what `run` solves for `scenario` (the study's angles with the chart's
+    /// held nose, its own and then the palm advice; or, for a batch solver, `scenario` alone).
     /// Reports already in `cached` (by cache key) are not solved again.
     pub fn start(
         &mut self,
         job: u64,
         solver: Arc<dyn Solver>,
+        run: FullRun,
         scenario: EntryPlan,
         cached: HashMap<String, SplashReport>,
     ) {
@@ -87,7 +89,7 @@ impl Worker {
             .name("splashlab-solver".into())
             .spawn(move || {
                 let end = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    run_job(job, &*solver, &scenario, cached, &cancel, &tx)
+                    run_job(job, &*solver, run, &scenario, cached, &cancel, &tx)
                 }))
                 .unwrap_or_else(|payload| {
                     let what = payload
@@ -113,14 +115,15 @@ impl Worker {
 fn run_job(
     job: u64,
     solver: &dyn Solver,
+    run: FullRun,
     scenario: &EntryPlan,
     mut cached: HashMap<String, SplashReport>,
     cancel: &AtomicBool,
     tx: &Sender<WorkerMsg>,
 ) -> JobEnd {
-    let mut plans = full_run_plans(scenario);
+    let mut plans = run.plans(scenario);
     // The palm advice also needs the untilted palm's angle, β + θ; it is solved last.
-    let total = plans.len() + 1;
+    let total = plans.len() + usize::from(run.advises());
     let start = Instant::now();
     let last_sent = Cell::new(start.checked_sub(PROGRESS_INTERVAL).unwrap_or(start));
     let done_solves = RefCell::new(0usize);
@@ -173,6 +176,9 @@ fn run_job(
     let Some(report) = current else {
         return JobEnd::Failed("the current angle was not solved".into());
     };
+    if !run.advises() {
+        return JobEnd::Done;
+    }
     let cached = RefCell::new(cached);
     let failure = RefCell::new(None);
     // The untilted palm is the same palm at β + θ: its wall kept, as `advise_on` solves it.

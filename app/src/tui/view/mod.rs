@@ -133,6 +133,10 @@ pub const HELP: &[(&str, &str)] = &[
         "next / previous view: Splash, Entry, Palm, Log",
     ),
     ("PgUp PgDn", "scroll the palm advice"),
+    (
+        "[ ]  Home End",
+        "Entry view: snapshot back / forward; first / end (also { })",
+    ),
     ("1 2 3 4", "Log view: record rip / small / medium / large"),
     (
         "a  d  u",

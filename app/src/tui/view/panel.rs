@@ -10,6 +10,7 @@ use splashlab_api::Geometry;
 use splashlab_coach::dive::EntryOrientation;
 
 use super::theme::Theme;
+use crate::tui::full_run::FullRun;
 use crate::tui::state::{Field, Tab, TuiState};
 
 /// Width of the scenario panel.
@@ -134,7 +135,14 @@ fn field_lines<'a>(state: &TuiState, theme: &Theme) -> Vec<Line<'a>> {
                 "0-9 type"
             }
         ),
-        (false, None) => "←→ choose".to_string(),
+        (false, None) => match (field, state.full_run()) {
+            // Enter does less with a batch solver: say what, before it is pressed.
+            (Field::Solver, FullRun::Shown { resolution }) => format!(
+                "←→ choose · batch solver: Enter solves this scenario only, {} resolution",
+                resolution.name()
+            ),
+            _ => "←→ choose".to_string(),
+        },
     };
     lines.push(Line::styled(hint, theme.dim()));
     lines

@@ -108,6 +108,15 @@ pub fn hints(state: &TuiState, width: u16) -> &'static str {
                 "1 rip 2 small 3 medium 4 large · a athlete d dive u undo · = type · ?help q quit"
             }
         }
+        // The playback keys work in the Entry view only; Table 1 (t) changes the chart there is
+        // not, so it gives them its place.
+        Mode::Normal if state.tab == Tab::Entry => {
+            if wide {
+                "↑↓ field  ←→ value  0-9 type  Enter solve  [ ] time  Home End first/end  Tab view  e csv  s save  o open  ? help  q quit"
+            } else {
+                "↑↓ field ←→ value Enter solve [ ] time Home End first/end Tab view ?help q quit"
+            }
+        }
         Mode::Normal => {
             if wide {
                 "↑↓ field  ←→ value  0-9 type  Enter solve  t Table 1  Tab view  PgDn scroll  e csv  s save  o open  ? help  q quit"

@@ -1,5 +1,6 @@
 //! The Entry view: the body (cone or wedge section) and the free surface at the end of the entry
-//! stage with a millimetre scale, and the velocity and force over the entry stage.
+//! stage, or at a snapshot chosen with `[` `]` Home End (playback), with a millimetre scale, and the
+//! velocity and force over the entry stage.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -11,6 +12,7 @@ use ratatui::Frame;
 use splashlab_api::Geometry;
 
 use super::super::theme::{force_text, Theme};
+use crate::tui::playback;
 use crate::tui::state::TuiState;
 
 pub fn draw(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme) {
@@ -37,8 +39,10 @@ fn mm(v: f64) -> String {
     }
 }
 
-/// The body and the free surface at the end of the entry stage, earlier snapshots dotted, with
-/// the drawing's vertical exaggeration and a millimetre scale on both axes.
+/// The body and the free surface at the chosen instant (the end of the entry stage unless a
+/// snapshot was chosen with `[` `]`), the report's other instants dotted, with the drawing's
+/// vertical exaggeration and a millimetre scale on both axes. The scale holds every instant, so
+/// that stepping through them moves the surface and the body, never the axes.
 pub fn canvas(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme) {
     let Some((solver, r)) = state.shown_report() else {
         frame.render_widget(
@@ -52,28 +56,44 @@ pub fn canvas(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme) {
         s.scenario().wall_length_m(),
         s.scenario().deadrise().radians(),
     );
-    let zeta = r.final_state().map(|h| h.penetration_m).unwrap_or(0.0);
+    let moments = playback::moments(r);
+    let chosen = state.playback_index().min(moments.len() - 1);
+    let shown = moments[chosen];
+    let zeta_end = r.final_state().map(|h| h.penetration_m).unwrap_or(0.0);
     let c_end = r
         .final_state()
         .map(|h| h.wetted_half_width_m)
         .unwrap_or(0.0);
     let half_w = 1.6 * (l * beta.cos()).max(c_end).max(1e-6);
-    let top_body = -zeta + l * beta.sin();
-    let surf_max = r.free_surface.iter().map(|p| p.z_m).fold(0.0f64, f64::max);
-    let y_hi = top_body.max(surf_max).max(1e-6) * 1.3;
-    let y_lo = (-zeta).min(-1e-6) * 1.3;
+    let (zeta_min, zeta_max) = moments
+        .iter()
+        .map(|m| m.penetration_m)
+        .fold((zeta_end, zeta_end), |(lo, hi), z| (lo.min(z), hi.max(z)));
+    let surf_max = moments
+        .iter()
+        .flat_map(|m| m.free_surface)
+        .map(|p| p.z_m)
+        .fold(0.0f64, f64::max);
+    let y_hi = (-zeta_min + l * beta.sin()).max(surf_max).max(1e-6) * 1.3;
+    let y_lo = (-zeta_max).min(-1e-6) * 1.3;
     // Vertical exaggeration of the drawing (cells are about twice as tall as wide).
     let inner_w = area.width.saturating_sub(2).max(1) as f64;
     let inner_h = area.height.saturating_sub(2).max(1) as f64;
     let exaggeration = (2.0 * half_w / inner_w) / ((y_hi - y_lo) / (2.0 * inner_h));
-    let surface = mirrored(&r.free_surface, half_w);
-    let snapshots: Vec<Vec<(f64, f64)>> = r
-        .snapshots
+    let zeta = shown.penetration_m;
+    let top_body = -zeta + l * beta.sin();
+    let surface = mirrored(shown.free_surface, half_w);
+    // The other instants' dots thin out as there are more of them (a time-domain run has a
+    // dozen), so that the chosen surface's line stays the one that reads without colour.
+    let dot_step = 2 * moments.len().saturating_sub(1).div_ceil(4).max(1);
+    let others: Vec<Vec<(f64, f64)>> = moments
         .iter()
-        .map(|sn| {
-            mirrored(&sn.free_surface, half_w)
+        .enumerate()
+        .filter(|(i, _)| *i != chosen)
+        .map(|(_, m)| {
+            mirrored(m.free_surface, half_w)
                 .into_iter()
-                .step_by(2)
+                .step_by(dot_step)
                 .collect()
         })
         .collect();
@@ -87,25 +107,30 @@ pub fn canvas(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme) {
     let title = format!(
         " Entry ({solver}) · heights ×{:.0} · {t_ms:.2} ms · nose depth ζ {:.1} mm ",
         exaggeration.max(1.0),
-        zeta * 1e3
+        zeta_end * 1e3
     );
-    let snapshot_note = if r.snapshots.is_empty() {
+    // The dotted curves' legend: nothing is told by the dots alone.
+    let others_note = if others.is_empty() {
         String::new()
     } else {
-        format!("··· {} earlier", r.snapshots.len())
+        "··· other times".to_string()
     };
     let (top_label, bottom_label, width_label) = (
         format!("↑{}", mm(y_hi)),
         format!("↓{}", mm(-y_lo)),
         format!("↔ {} across", mm(2.0 * half_w)),
     );
+    let mut block = Block::bordered().title(title);
+    if let Some(label) = moment_label(&shown, chosen, moments.len(), area.width) {
+        block = block.title_bottom(Line::from(label).right_aligned());
+    }
     let canvas = Canvas::default()
-        .block(Block::bordered().title(title))
+        .block(block)
         .marker(Marker::Braille)
         .x_bounds([-half_w, half_w])
         .y_bounds([y_lo, y_hi])
         .paint(move |ctx| {
-            for sn in &snapshots {
+            for sn in &others {
                 ctx.draw(&Points {
                     coords: sn,
                     color: snap_c,
@@ -131,15 +156,50 @@ pub fn canvas(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme) {
             ctx.print(half_w * 0.2, y_lo * 0.9, Line::from(width_label.clone()));
             ctx.print(-half_w * 0.97, 0.0, Line::from("~ water"));
             ctx.print(0.05 * half_w, -zeta, Line::from("◄ hands"));
-            if !snapshot_note.is_empty() {
-                ctx.print(
-                    half_w * 0.35,
-                    y_hi * 0.92,
-                    Line::from(snapshot_note.clone()),
-                );
+            if !others_note.is_empty() {
+                ctx.print(half_w * 0.25, y_hi * 0.92, Line::from(others_note.clone()));
             }
         });
     frame.render_widget(canvas, area);
+}
+
+/// Milliseconds (of time or depth) to the decimals that show a change between snapshots.
+fn ms_mm(v: f64) -> String {
+    if v.abs() >= 1.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+/// The drawn instant under the drawing ("t = 1.23 ms · ζ = 4.5 mm · snapshot 3/11"), the longest
+/// form that fits a drawing `width` columns wide; none when the report has the end alone.
+fn moment_label(m: &playback::Moment, index: usize, count: usize, width: u16) -> Option<String> {
+    if count < 2 {
+        return None;
+    }
+    let (t, z) = (format!("{:.2}", m.t_s * 1e3), ms_mm(m.penetration_m * 1e3));
+    let n = index + 1;
+    let which = match (m.snapshot, m.end) {
+        (true, true) => format!("snapshot {n}/{count} (end)"),
+        (true, false) => format!("snapshot {n}/{count}"),
+        (false, _) => format!("end {n}/{count}"),
+    };
+    let short = if m.snapshot {
+        format!("snapshot {n}/{count}")
+    } else {
+        which.clone()
+    };
+    [
+        format!("t = {t} ms · ζ = {z} mm · {which} · [ ] time"),
+        format!("t = {t} ms · ζ = {z} mm · {which}"),
+        format!("t = {t} ms · ζ = {z} mm · {short}"),
+        format!("t {t} ms · ζ {z} mm · {short}"),
+        format!("t {t} ms · ζ {z} mm · {n}/{count}"),
+    ]
+    .into_iter()
+    .flat_map(|l| [format!(" {l} "), l])
+    .find(|l| Line::from(l.as_str()).width() + 2 <= usize::from(width))
 }
 
 /// The profile on both sides of the axis, within |r| ≤ `half_w`, ordered left to right.
