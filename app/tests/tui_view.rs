@@ -54,7 +54,9 @@ fn at_120x40_the_splash_tab_also_shows_the_entry_view_drawing_and_histories() {
         "β 4° → 0.60 mm (analytic)",
         "Entry (analytic)",
         "◄ hands",
-        "earlier",
+        // The analytic report's snapshots: the others dotted, the drawn one named.
+        "··· other times",
+        "snapshot 4/4",
         "Palm · hands 14.7 m/s",
         "palm tilt 13°",
         "front →",
