@@ -240,6 +240,22 @@ fn the_worker_solves_a_batch_solver_once_and_the_status_says_what_was_run() {
     assert_eq!(shown, BATCH);
     assert_eq!(s.shown_advice().unwrap().0, "analytic");
     assert!(screen_text(&s, 80, 24).contains("Entry (fem-td)"));
+    // The export says which of the full solver's columns are empty.
+    let dir = tempfile::tempdir().unwrap();
+    splashlab::tui::apply_effects(
+        &mut s,
+        &app(),
+        &mut worker,
+        vec![splashlab::tui::Effect::Export(dir.path().join("r.csv"))],
+    );
+    let notice = s.notice.take().expect("a message");
+    assert!(
+        notice
+            .text
+            .contains("fem-td: this scenario only, coarse resolution"),
+        "{}",
+        notice.text
+    );
     // Enter again is the cache.
     assert!(press(&mut s, [key(KeyCode::Enter)]).is_empty());
     assert!(status_row(&s, 80, 24).ends_with("(cached)"));
