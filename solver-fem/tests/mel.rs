@@ -277,6 +277,30 @@ fn angles_without_a_start_up_are_unsupported() {
     assert!(matches!(r, Err(SolverError::Unsupported { .. })), "{r:?}");
 }
 
+/// The start-up takes `fem`'s solution with its rescues: the wedge at 55°, whose Generalized
+/// Wagner start folds (before, fem-td ended there in `Failed`), starts from `fem`'s
+/// continuation in β. Its force is within 2 % of `fem`'s: 55° is above the 10°–45° where
+/// fem-td is held to 1 %, and it is off by −1.5 % from the first steps (measured on this short
+/// run; −1.8 % at the hand's edge, energy −1.6 %, release CLI). Above 45° fem-td loses force
+/// as β grows (60° −2.7 %, 70° −5.6 %, 75° −8.0 % at the hand's edge, coarse), the same
+/// share as its energy balance: solver-fem/README.md §8.4.
+#[test]
+fn the_start_up_has_fems_rescues() {
+    let s = scenario(55.0);
+    let nl = FemNlSolver::default()
+        .solve(&s, &mut NoProgress)
+        .expect("fem runs at 55°");
+    let td = FemTdSolver::with_span(0.25, 0.3)
+        .solve(&s, &mut NoProgress)
+        .unwrap_or_else(|e| panic!("fem-td starts at 55°: {e}"));
+    assert_eq!(value(&nl, "nonlinear"), 1.0);
+    let (a, b) = (
+        value(&td, "force_coefficient"),
+        value(&nl, "force_coefficient"),
+    );
+    assert!(rel(a, b) < 0.02, "55°: F/(ρV³t): fem-td {a}, fem {b}");
+}
+
 /// A 30° planar coarse scenario with the given entry speed (None: the default 10 m platform),
 /// gravity and resolution, at constant speed.
 fn scenario_with(speed: Option<f64>, gravity: bool, resolution: &str) -> Scenario {

@@ -305,7 +305,15 @@ impl FemTdSolver {
             smoothing_shift,
             smoothing_passes,
         };
-        Ok(recorder.finish(&state, &eval, &summary))
+        let mut report = recorder.finish(&state, &eval, &summary);
+        if start.refined {
+            report.diagnostics.warnings.push(format!(
+                "the start-up similarity solution did not converge on the {} mesh: it comes \
+                 from the next finer one",
+                scenario.resolution().name()
+            ));
+        }
+        Ok(report)
     }
 }
 

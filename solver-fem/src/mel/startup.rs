@@ -11,10 +11,7 @@
 use splashlab_api::{Diagnostics, Progress, Scenario, SolverError};
 
 use crate::nonlinear::blocks::Domain;
-use crate::nonlinear::flow::IterationError;
-use crate::nonlinear::{
-    densities, density_factor, nonlinear_range_deg, solve_nonlinear, NonlinearSetup,
-};
+use crate::nonlinear::{densities, density_factor, nonlinear_range_deg, FemNlSolver};
 use crate::similarity::{failed, similarity_problem, wetting_iteration, DEFAULT_EPSILON};
 
 use super::remesh::Remesher;
@@ -36,6 +33,8 @@ pub(crate) struct StartUp {
     pub(crate) cut_power_coefficient: f64,
     /// Q/(Vζ^{1+a}) through the cut (both sides / round the cone).
     pub(crate) cut_volume_coefficient: f64,
+    /// The similarity solution came from the next finer mesh (the scenario's stalled).
+    pub(crate) refined: bool,
 }
 
 /// The value at x of the piecewise-linear function `values` on the polyline `poly`, at the
@@ -99,27 +98,24 @@ pub(crate) fn start_up(
     let c_end = scenario.wall_length_m() * beta.cos();
     let r_s = gwm.xi_c.hypot(gwm.eta_c + 1.0);
     let r_far = pool.half_width_m.min(pool.depth_m) / c_end * gwm.xi_c;
-    let nl_setup = NonlinearSetup {
-        geometry,
-        tan_beta: gwm.tan_beta,
-        density,
-        jet_density,
-        cut_factor: 1.2,
-        far_factor: r_far / r_s,
-        epsilon: DEFAULT_EPSILON,
-        max_iterations: 1000,
-        relaxation: 1.0,
-    };
-    let nl = solve_nonlinear(&nl_setup, &gwm, None, |k| {
-        progress.report((0.1 + 0.2 * k as f64 / 200.0).min(0.3))
-    })
+    // `fem`'s own solution, with its rescues (the next finer mesh, the continuation in β)
+    // and its memo; its progress (0.6–0.8 over the iteration) is this run's 0.1–0.3.
+    let fem = FemNlSolver::new();
+    let nl = {
+        let mut start_progress = |f: f64| progress.report((f - 0.5).clamp(0.0, 0.3));
+        fem.nonlinear_flow(scenario, &setup, &gwm, &mut start_progress)
+    }
     .map_err(|e| match e {
-        IterationError::Cancelled => SolverError::Cancelled,
-        other => failed(
+        SolverError::Failed {
+            message,
+            diagnostics,
+            ..
+        } => failed(
             NAME,
-            format!("start-up similarity solution: {other:?}"),
-            Diagnostics::default(),
+            format!("start-up similarity solution: {message}"),
+            diagnostics,
         ),
+        other => other,
     })?;
     // Φ on the similarity surface, from the mesh nodes it runs through.
     let surface = &nl.flow.surface;
@@ -140,7 +136,7 @@ pub(crate) fn start_up(
     let domain = Domain {
         beta,
         r_s,
-        r_cut: nl_setup.cut_factor * r_s,
+        r_cut: fem.cut_factor() * r_s,
         r_far,
         density,
         jet: jet_density,
@@ -171,5 +167,6 @@ pub(crate) fn start_up(
         cut_power_coefficient: nl.loads.flux_rate,
         cut_volume_coefficient: crate::wedge::weight_exponent_and_multiplier(geometry).1
             * nl.flow.cut_volume_flux,
+        refined: nl.refined,
     })
 }

@@ -363,6 +363,11 @@ impl FemNlSolver {
         }
     }
 
+    /// Where the jet is cut, over the Generalized Wagner spray root's |ST|.
+    pub(crate) fn cut_factor(&self) -> f64 {
+        self.cut_factor
+    }
+
     /// A solver cutting the jet at another distance from the keel, in units of the
     /// Generalized Wagner spray root's |ST| (default 1.2, where the jet is thin and the
     /// iteration converges fastest; clamped to [1.15, 1.6]).
@@ -512,7 +517,7 @@ impl FemNlSolver {
     /// β, resolution, pool over wetted width), not on mass, speed or gravity: it is kept for
     /// the process's later calls with the same problem (a sweep's light and heavy bodies,
     /// the TUI's re-runs), at most [`MEMO_SIZE`] of them. The memo changes no result.
-    fn nonlinear_flow(
+    pub(crate) fn nonlinear_flow(
         &self,
         scenario: &Scenario,
         gwm_setup: &GwmSetup,
