@@ -258,6 +258,60 @@ fn a_light_body_obeys_its_equation_of_motion() {
     );
 }
 
+/// The study's 30 vs 60 kg question, during the hand's entry: the body's mass sets how much
+/// it slows down, not the splash. Free fall from the 10 m platform with gravity, 30° wedge,
+/// 30 and 60 kg per metre of span, to half the wetted width at the hand's edge:
+/// - the crest heights agree to 0.5 % (V²/(gL) ≈ 220: the surface's shape is set by the
+///   penetration, and gravity barely acts over the run);
+/// - the speeds obey the momentum form V = m(V₀ + gΔt)/(m + M) with one effective added
+///   mass M for both bodies: M measured on the 30 kg run predicts the 60 kg body's speed
+///   loss to 2 % (M is the flow's, not the body's: a coupling that let the body's mass into
+///   the flow, or an added mass lagged a step, would break it).
+/// Measured to the hand's edge (release CLI, coarse): crest 11.290 and 11.299 mm (−0.07 %),
+/// V 14.353 → 11.901 and 13.004 m/s, M = 6.18 and 6.23 kg/m; on this half run (release):
+/// crest −0.04 %, the 60 kg loss 0.2966 m/s against 0.2941 predicted (+0.9 %).
+#[test]
+fn mass_sets_the_speed_loss_not_the_crest() {
+    let run = |mass: f64| {
+        let s = ScenarioSpec {
+            geometry: Some("planar".into()),
+            deadrise_deg: Some(30.0),
+            motion: Some("free-fall".into()),
+            gravity: Some(OnOff(true)),
+            mass_kg: Some(mass),
+            resolution: Some("coarse".into()),
+            ..Default::default()
+        }
+        .resolve()
+        .expect("valid scenario");
+        let r = FemTdSolver::with_span(0.25, 0.5)
+            .solve(&s, &mut NoProgress)
+            .expect("fem-td runs");
+        let (first, last) = (&r.history[1], &r.history[r.history.len() - 1]);
+        let dt = last.t_s - first.t_s;
+        let v0g = first.velocity_m_s + s.g_m_s2() * dt;
+        (r.splash_height_m, v0g, last.velocity_m_s)
+    };
+    let (crest_30, v0g_30, v_30) = run(30.0);
+    let (crest_60, v0g_60, v_60) = run(60.0);
+    assert!(
+        rel(crest_30, crest_60) < 5e-3,
+        "crest 30 kg {crest_30}, 60 kg {crest_60}"
+    );
+    let added = 30.0 * (v0g_30 - v_30) / v_30;
+    let predicted_loss = v0g_60 - 60.0 * v0g_60 / (60.0 + added);
+    let loss = v0g_60 - v_60;
+    assert!(loss > 0.0 && v0g_30 - v_30 > 1.5 * loss);
+    assert!(
+        rel(loss, predicted_loss) < 0.02,
+        "60 kg speed loss {loss} against {predicted_loss} from M = {added} kg/m"
+    );
+    eprintln!(
+        "mass: crest {crest_30:.6} / {crest_60:.6} m, M = {added:.4} kg/m, loss {loss:.5} \
+         against {predicted_loss:.5} m/s"
+    );
+}
+
 #[test]
 fn cancellation_is_reported() {
     struct StopAt(usize);
