@@ -99,5 +99,50 @@ mod tests {
         let work_rate = rho * std::f64::consts::PI * c * (xi_c * v) * v * v;
         // Relative O(tan β) = 1e-3 from |v_j| = 2ċ(1 + O(β)).
         assert!((jet.power(rho, zeta, v) / (0.5 * work_rate) - 1.0).abs() < 2e-3);
+        // Wagner's jet leaves at twice the root's speed, 2ċ = 2ξ_c V (physics.md §3).
+        assert!((jet.speed(v) / (2.0 * xi_c * v) - 1.0).abs() < 2e-3);
+    }
+
+    /// The jet's velocity (J2) is the root's plus U along the wall: at 30° with the root at
+    /// (ξ_c, η_c) = (1.9, 0.4) the speed is V |(ξ_c + ξ_c cos β, η_c + ξ_c sin β)|, written out
+    /// here, and it scales with V.
+    #[test]
+    fn jet_velocity_is_the_roots_plus_the_wall_speed() {
+        let (xi_c, eta_c, beta) = (1.9_f64, 0.4_f64, 30f64.to_radians());
+        let jet = JetModel::new(Geometry::Planar, xi_c, eta_c, beta.tan(), -1.5);
+        let (vx, vz) = (xi_c * (1.0 + beta.cos()), eta_c + xi_c * beta.sin());
+        let v = 7.0;
+        assert!((jet.speed(v) / (v * (vx * vx + vz * vz).sqrt()) - 1.0).abs() < 1e-12);
+        assert!((jet.speed(2.0 * v) / jet.speed(v) - 2.0).abs() < 1e-12);
+    }
+
+    /// The ballistic apex against an independent flight: the root's height plus the height a
+    /// particle launched with the jet's vertical velocity climbs under g, integrated in small
+    /// steps (semi-implicit Euler, to 1e-4 relative); a jet launched downward has its apex at
+    /// the root.
+    #[test]
+    fn apex_is_the_ballistic_flight_of_the_jet() {
+        let (xi_c, eta_c, beta) = (1.9_f64, 0.4_f64, 30f64.to_radians());
+        let jet = JetModel::new(Geometry::Planar, xi_c, eta_c, beta.tan(), -1.5);
+        let (zeta, v, g) = (0.02, 12.0, 9.81);
+        let mut w = v * jet.velocity_rel[1];
+        let mut z = eta_c * zeta;
+        let dt = 1e-6;
+        while w > 0.0 {
+            w -= g * dt;
+            z += w * dt;
+        }
+        let apex = jet.apex(zeta, v, g);
+        assert!(
+            (apex / z - 1.0).abs() < 1e-4,
+            "apex {apex} against the flight's {z}"
+        );
+        // Stronger gravity, lower apex; the root's own height stays.
+        assert!(jet.apex(zeta, v, 2.0 * g) < apex);
+        let down = JetModel {
+            velocity_rel: [1.0, -0.5],
+            ..jet
+        };
+        assert_eq!(down.apex(zeta, v, g), eta_c * zeta);
     }
 }
