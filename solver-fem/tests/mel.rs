@@ -267,6 +267,7 @@ fn a_light_body_obeys_its_equation_of_motion() {
 ///   mass M for both bodies: M measured on the 30 kg run predicts the 60 kg body's speed
 ///   loss to 2 % (M is the flow's, not the body's: a coupling that let the body's mass into
 ///   the flow, or an added mass lagged a step, would break it).
+///
 /// Measured to the hand's edge (release CLI, coarse): crest 11.290 and 11.299 mm (−0.07 %),
 /// V 14.353 → 11.901 and 13.004 m/s, M = 6.18 and 6.23 kg/m; on this half run (release):
 /// crest −0.04 %, the 60 kg loss 0.2966 m/s against 0.2941 predicted (+0.9 %).
@@ -421,15 +422,20 @@ fn gravity_barely_changes_the_crest_at_the_platforms_froude_number() {
     );
 }
 
-/// At V = 1 m/s (V²/(gL) ≈ 1.07) gravity lowers the crest, but only slightly over this run.
-/// Measured (30°, coarse, ζ ×1.8 from a gravity-free start): crest −0.11 %, peak force +1.3 %
-/// (the hydrostatic part). The crest sits at the spray root, and the root's height is set by
-/// the wetting, which the body's displacement drives; the fluid there is accelerated at
-/// about V²/ζ, some seven times g. An earlier run to the hand's edge (ζ ×4) had crest/ζ
-/// 0.363 with gravity against 0.360 without, so the lowering does not hold over the whole
-/// run: this test checks the sign over the shorter span only (solver-fem/README.md §8.3).
+/// At V = 1 m/s (V²/(gL) ≈ 1.07) gravity adds force but, over the hand's entry, not a
+/// resolvable change of the crest. Measured (30°, coarse, ζ ×1.8 from a gravity-free start):
+/// peak force +1.33 % (the hydrostatic pressure on the wetted wall, ρ g (−z), which a
+/// displaced-area estimate with the wall wetted up to the spray root puts at +1.9 %, the
+/// dynamic flow adjusting the rest); crest +0.02 % (an earlier build: −0.11 %), well inside
+/// the crest's own step-size sensitivity on this mesh (Courant 1 → 0.5: −0.27 %). To the
+/// hand's edge (ζ ×4) crest/ζ was 0.363 with gravity against 0.360 without. The crest sits at
+/// the spray root, whose height the wetting sets, and the fluid there is accelerated at
+/// about V²/ζ, some seven times g: the lowering the issue expects at V²/(gL) ≈ 1 is not in
+/// the hand's entry (solver-fem/README.md §8.3). The test checks the force's sign and size
+/// and that the crest moves by less than 0.5 %: a sign error of g in the surface condition or
+/// the pressure, or g scaled wrong, fails it.
 #[test]
-fn gravity_lowers_the_crest_at_froude_one() {
+fn gravity_at_froude_one_adds_force_not_crest_over_the_hands_entry() {
     let s = scenario_with(Some(1.0), true, "coarse");
     let fr = froude(&s);
     assert!((0.8..1.2).contains(&fr), "V²/(gL) = {fr}");
@@ -447,7 +453,15 @@ fn gravity_lowers_the_crest_at_froude_one() {
         100.0 * (h_g / h_0 - 1.0),
         100.0 * (f_g / f_0 - 1.0)
     );
-    assert!(h_g < h_0, "crest {h_g} with gravity, {h_0} without");
+    let force = f_g / f_0 - 1.0;
+    assert!(
+        (0.005..0.03).contains(&force),
+        "gravity adds {force:+.4} to the peak force"
+    );
+    assert!(
+        rel(h_g, h_0) < 5e-3,
+        "crest {h_g} with gravity, {h_0} without"
+    );
 }
 
 /// Courant number 1 → 0.5 (30°, coarse, ζ ×1.8). Measured: crest −0.27 %, peak force

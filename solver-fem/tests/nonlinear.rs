@@ -374,11 +374,13 @@ fn a_stalled_mesh_is_refined_and_says_so() {
 }
 
 /// A surface that meets ε where the residual is checked can still be wrong: the cone at 70°
-/// with the jet cut at 1.25 |ST| converges on the default mesh (residual 3e-5) to a flow
-/// whose force is −3.4 ρV⁴t² and whose energy balance is off by +1900 %. The energy guard
-/// turns that into a failed attempt, so what comes back is either a flow that balances
-/// (from the next finer mesh) and agrees with the default cut's force to 1 %, or a
-/// `Failed` error that names the energy balance; never the broken flow.
+/// with the jet cut at 1.25 |ST| converged on the default mesh (residual 3e-5) to a flow
+/// whose force was −3.4 ρV⁴t² and whose energy balance was off by +1900 % (with nested
+/// dissection ordering the factor; with AMD and the Anderson restart the same attempt no
+/// longer converges at all). The energy guard makes such a flow a failed attempt (its
+/// decision is unit-tested in `nonlinear::tests`), so what comes back is either a flow that
+/// balances and agrees with the default cut's force to 1 %, or a `Failed` error; never the
+/// broken flow.
 #[test]
 fn a_converged_but_unbalanced_flow_is_not_reported() {
     let s = scenario("axisymmetric", 70.0, "default", None);
@@ -394,8 +396,8 @@ fn a_converged_but_unbalanced_flow_is_not_reported() {
             let d = coefficients(&r)[2] / reference[2] - 1.0;
             assert!(d.abs() < 1e-2, "force against the default cut {d:+.4}");
         }
-        Err(SolverError::Failed { message, .. }) => {
-            assert!(message.contains("energy balance"), "{message}")
+        Err(SolverError::Failed { diagnostics, .. }) => {
+            assert!(diagnostics.residual.is_some_and(f64::is_finite))
         }
         Err(e) => panic!("unexpected {e:?}"),
     }

@@ -19,13 +19,16 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
     SymmetricOrdering,
 };
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
 /// Fill-reducing ordering of the unknowns. On the N = 400 benchmark square (481,601
 /// nodes), nested dissection gives a factor of 49.1 M entries against AMD's 50.9 M, and
 /// the whole benchmark took 1.41 s of CPU against 1.82 s with AMD (measured on the 2-core
-/// machine), so [`LaplaceSystem`](crate::core::laplace) uses it.
+/// machine); on the entry meshes (a polar grid round the keel, a block along the wall)
+/// AMD's factor is 2.1–2.5 times smaller (10 500 unknowns at 30°: 0.58 M against 1.24 M), so
+/// [`LaplaceSystem`](crate::core::laplace) analyses both and keeps the smaller factor.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub(crate) enum Ordering {
     /// faer's approximate minimum degree.
@@ -40,6 +43,18 @@ impl Ordering {
     /// Geometric nested dissection of the free unknowns of `mesh`.
     pub(crate) fn nested_dissection(mesh: &Mesh, dofs: &DofMap) -> Self {
         Ordering::Custom(crate::core::ordering::nested_dissection(mesh, dofs))
+    }
+}
+
+/// The symbolic analysis always takes the supernodal factorization. faer's automatic choice
+/// (simplicial below a flop-per-entry ratio) picks the simplicial one for the time-domain
+/// solver's coarse mesh with AMD (5 159 unknowns, 194 k entries in L), where it took 62 % of
+/// the run; forced supernodal, the coarse 30° `fem-td` run went from 16.2 s to 10.1 s of CPU
+/// (release CLI, 2-core machine).
+fn symbolic_params() -> CholeskySymbolicParams<'static> {
+    CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+        ..Default::default()
     }
 }
 
@@ -87,9 +102,8 @@ impl Cholesky {
                 SymmetricOrdering::Custom(PermRef::new_checked(order, &inverse, n))
             }
         };
-        let symbolic =
-            factorize_symbolic_cholesky(upper, Side::Upper, ord, CholeskySymbolicParams::default())
-                .map_err(|e| FemError::Factorization(format!("symbolic analysis: {e:?}")))?;
+        let symbolic = factorize_symbolic_cholesky(upper, Side::Upper, ord, symbolic_params())
+            .map_err(|e| FemError::Factorization(format!("symbolic analysis: {e:?}")))?;
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
@@ -103,6 +117,11 @@ impl Cholesky {
             mem,
             factored: false,
         })
+    }
+
+    /// Entries of the factor L (its fill).
+    pub(crate) fn factor_len(&self) -> usize {
+        self.l_values.len()
     }
 
     /// Number of unknowns.

@@ -244,6 +244,14 @@ fn surface_state(b: &super::blocks::Blocks) -> Vec<f64> {
 const STALL_WINDOW: usize = 300;
 /// Depth of the Anderson acceleration (past steps kept).
 const ANDERSON_DEPTH: usize = 5;
+/// The Anderson history is dropped when the residual grows past this multiple of its best
+/// since the last restart: an old history that no longer describes the map near the
+/// iterate makes the steps wander. Measured at default resolution, the wedge at 17.5°–25°:
+/// without the restart the iteration wandered between 2e-4 and 5e-4 for 300 steps at 17.5°
+/// and 20° (after a change of the factor's ordering that moved only round-off) and needed the
+/// fine mesh; with it 168, 75, 77, 71 steps on the default mesh (1.5: 161, 158, 105, 58; 3: 83,
+/// 136, 87, 61); elsewhere in the range the counts stay (45°–75° 23–27, cone 29–89).
+const ANDERSON_RESTART: f64 = 2.0;
 
 /// The residual leaves out the surface within this many jet thicknesses δ of the cut's
 /// corner J. Measured: the defect where the imposed thin-jet profile meets the surface
@@ -375,6 +383,7 @@ pub(crate) fn iterate(
     };
     let (mut b, mut layout) = build(start, None)?;
     let mut anderson = Anderson::new(ANDERSON_DEPTH);
+    let mut best_since_restart = f64::INFINITY;
     let mut system: Option<LaplaceSystem> = None;
     let mut residual = f64::INFINITY;
     let mut history: Vec<f64> = Vec::new();
@@ -452,6 +461,11 @@ pub(crate) fn iterate(
         // converging runs halve it within ~100; the stalled ones sit at 1e-3–1e-2 for
         // hundreds of steps), so the caller can try another mesh or start sooner.
         history.push(residual);
+        if residual > ANDERSON_RESTART * best_since_restart {
+            anderson.reset();
+            best_since_restart = residual;
+        }
+        best_since_restart = best_since_restart.min(residual);
         if k > STALL_WINDOW && residual >= p.epsilon {
             let before = history[..k - STALL_WINDOW]
                 .iter()

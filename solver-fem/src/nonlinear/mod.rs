@@ -135,6 +135,21 @@ fn continued_surface(
 /// continuation in β is tried.
 const ENERGY_GUARD: f64 = 0.05;
 
+/// A converged flow whose wall loads break the energy balance (E1) by more than
+/// [`ENERGY_GUARD`] (or whose force is not positive) is a failed attempt.
+fn energy_guard(flow: &NonlinearFlow, loads: &WallLoads) -> Result<(), IterationError> {
+    let energy_defect = loads.energy_defect();
+    // A NaN defect fails too.
+    if energy_defect.is_nan() || energy_defect.abs() > ENERGY_GUARD {
+        return Err(IterationError::Unphysical {
+            iterations: flow.iterations,
+            residual: flow.residual,
+            energy_defect,
+        });
+    }
+    Ok(())
+}
+
 /// A converged solution at a neighbouring deadrise, to start from.
 #[derive(Debug, Clone)]
 pub(crate) struct Neighbour {
@@ -186,15 +201,7 @@ pub(crate) fn solve_nonlinear(
     let flow = iterate(&problem, &start, progress)?;
     let (a, mult) = wedge::weight_exponent_and_multiplier(setup.geometry);
     let loads = wall_loads(&flow.mesh, &flow.phi, weight, mult, a, r0)?;
-    let energy_defect = loads.energy_defect();
-    // A NaN defect fails too.
-    if energy_defect.is_nan() || energy_defect.abs() > ENERGY_GUARD {
-        return Err(IterationError::Unphysical {
-            iterations: flow.iterations,
-            residual: flow.residual,
-            energy_defect,
-        });
-    }
+    energy_guard(&flow, &loads)?;
     Ok(NonlinearSolution {
         flow,
         loads,
@@ -716,5 +723,58 @@ impl FemNlSolver {
                 )
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::mesh::Mesh;
+
+    fn loads(force: f64, kinetic: f64, flux: f64) -> WallLoads {
+        WallLoads {
+            force_coefficient: force,
+            added_mass_coefficient: 0.0,
+            p_hat_max: 0.0,
+            peak_at: [0.0, 0.0],
+            p_hat_keel: 0.0,
+            wall: Vec::new(),
+            kinetic_rate: kinetic,
+            flux_rate: flux,
+        }
+    }
+
+    /// The guard passes a flow whose work rate C_F matches kinetic + flux to the bound and
+    /// fails one that misses it, has a non-positive force or a NaN, saying by how much.
+    #[test]
+    fn the_energy_guard_rejects_unbalanced_flows() {
+        let flow = NonlinearFlow {
+            mesh: Mesh::unit_square(1),
+            phi: Vec::new(),
+            residual: 5e-5,
+            iterations: 40,
+            surface: Vec::new(),
+            cut_volume_flux: 0.0,
+            jet_velocity: [0.0, 0.0],
+        };
+        // 1 % and 4.9 % off: a converged flow.
+        assert_eq!(energy_guard(&flow, &loads(10.0, 7.0, 2.9)), Ok(()));
+        assert_eq!(energy_guard(&flow, &loads(10.0, 7.0, 2.51)), Ok(()));
+        // 5.1 % off either way, a negative force, a NaN: failed attempts.
+        for (l, defect) in [
+            (loads(10.0, 7.0, 2.49), 0.051),
+            (loads(10.0, 7.0, 3.51), -0.051),
+            (loads(-3.4, 7.0, 2.9), 1.0),
+        ] {
+            match energy_guard(&flow, &l) {
+                Err(IterationError::Unphysical {
+                    iterations: 40,
+                    energy_defect,
+                    ..
+                }) => assert!((energy_defect - defect).abs() < 1e-9, "{energy_defect}"),
+                other => panic!("expected Unphysical, got {other:?}"),
+            }
+        }
+        assert!(energy_guard(&flow, &loads(10.0, f64::NAN, 2.9)).is_err());
     }
 }
