@@ -116,6 +116,28 @@ mod tests {
         assert!((jet.speed(2.0 * v) / jet.speed(v) - 2.0).abs() < 1e-12);
     }
 
+    /// The fluxes at 30°: each root of the wedge and each unit length of the cone's rim
+    /// (length 2πc) carry the same volume flux U δ, and the energy flux is ½ρQ|v_j|² with the
+    /// jet's speed.
+    #[test]
+    fn fluxes_per_root_and_per_rim_length() {
+        let (xi_c, eta_c, beta) = (1.9_f64, 0.4_f64, 30f64.to_radians());
+        let wedge = JetModel::new(Geometry::Planar, xi_c, eta_c, beta.tan(), -1.5);
+        let cone = JetModel {
+            geometry: Geometry::Axisymmetric,
+            ..wedge
+        };
+        let (rho, zeta, v) = (998.0, 0.02, 12.0);
+        let per_length = wedge.root_speed_rel * v * wedge.thickness_rel * zeta;
+        assert!((wedge.volume_rate(zeta, v) / (2.0 * per_length) - 1.0).abs() < 1e-12);
+        let rim = 2.0 * std::f64::consts::PI * xi_c * zeta;
+        assert!((cone.volume_rate(zeta, v) / (rim * per_length) - 1.0).abs() < 1e-12);
+        for jet in [wedge, cone] {
+            let expected = 0.5 * rho * jet.volume_rate(zeta, v) * jet.speed(v).powi(2);
+            assert!((jet.power(rho, zeta, v) / expected - 1.0).abs() < 1e-12);
+        }
+    }
+
     /// The ballistic apex against an independent flight: the root's height plus the height a
     /// particle launched with the jet's vertical velocity climbs under g, integrated in small
     /// steps (semi-implicit Euler, to 1e-4 relative); a jet launched downward has its apex at
