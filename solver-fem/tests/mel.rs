@@ -336,9 +336,8 @@ fn angles_without_a_start_up_are_unsupported() {
 /// Wagner start folds (before, fem-td ended there in `Failed`), starts from `fem`'s
 /// continuation in β. Its force is within 2 % of `fem`'s: 55° is above the 10°–45° where
 /// fem-td is held to 1 %, and it is off by −1.5 % from the first steps (measured on this short
-/// run; −1.8 % at the hand's edge, energy −1.6 %, release CLI). Above 45° fem-td loses force
-/// as β grows (60° −2.7 %, 70° −5.6 %, 75° −8.0 % at the hand's edge, coarse), the same
-/// share as its energy balance: solver-fem/README.md §8.4.
+/// run; −1.8 % at the hand's edge, energy −1.6 %, release CLI): the keel's corner flow,
+/// which fem-td's extra keel rings (from 60°) resolve, solver-fem/README.md §8.4.
 #[test]
 fn the_start_up_has_fems_rescues() {
     let s = scenario(55.0);
@@ -354,6 +353,24 @@ fn the_start_up_has_fems_rescues() {
         value(&nl, "force_coefficient"),
     );
     assert!(rel(a, b) < 0.02, "55°: F/(ρV³t): fem-td {a}, fem {b}");
+}
+
+/// Where the pressure peak is at the keel and the flow there is nearly a corner flow (75°),
+/// fem-td's mesh carries more rings round the keel (four times `fem`'s): its force at the
+/// start is then within 1.5 % of `fem`'s (measured −0.64 %; with `fem`'s rings −7.8 %).
+#[test]
+fn the_keel_rings_hold_the_force_at_75_degrees() {
+    let s = scenario(75.0);
+    let nl = FemNlSolver::default()
+        .solve(&s, &mut NoProgress)
+        .expect("fem runs at 75°");
+    let td = FemTdSolver::with_span(0.25, 0.26)
+        .solve(&s, &mut NoProgress)
+        .expect("fem-td runs at 75°");
+    let h = &td.history[td.history.len() - 1];
+    let cf = h.force_n / (998.0 * h.velocity_m_s.powi(2) * h.penetration_m);
+    let b = value(&nl, "force_coefficient");
+    assert!(rel(cf, b) < 0.015, "75°: F/(ρV³t): fem-td {cf}, fem {b}");
 }
 
 /// A 30° planar coarse scenario with the given entry speed (None: the default 10 m platform),
