@@ -13,7 +13,7 @@
 use splashlab_api::{Cost, Resolution};
 use splashlab_coach::EntryPlan;
 
-use super::state::full_run_plans;
+use super::chart::full_run_plans;
 
 /// What a full run solves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -10,6 +10,7 @@
 //! Redraws are event-driven and capped at [`FRAME`] (30 per second) so that a burst of keys or
 //! progress messages over SSH costs at most 30 frames a second.
 
+pub mod chart;
 pub mod effect;
 pub mod full_run;
 pub mod log_tab;
