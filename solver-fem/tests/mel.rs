@@ -212,10 +212,10 @@ fn the_march_is_finite_and_goes_forward() {
 /// coupling gives a light body, and the energy balance holds (+0.38 % measured). This checks the
 /// coupling, not the physics of the deceleration (not yet compared with physics.md's
 /// momentum form).
-#[test]
-fn a_light_body_obeys_its_equation_of_motion() {
-    let mass = 5.0;
-    let s = ScenarioSpec {
+/// A 30° planar coarse free fall from the 10 m platform with gravity, `mass` kg per metre
+/// of span.
+fn free_fall(mass: f64) -> Scenario {
+    ScenarioSpec {
         geometry: Some("planar".into()),
         deadrise_deg: Some(30.0),
         motion: Some("free-fall".into()),
@@ -225,7 +225,13 @@ fn a_light_body_obeys_its_equation_of_motion() {
         ..Default::default()
     }
     .resolve()
-    .expect("valid scenario");
+    .expect("valid scenario")
+}
+
+#[test]
+fn a_light_body_obeys_its_equation_of_motion() {
+    let mass = 5.0;
+    let s = free_fall(mass);
     let r = FemTdSolver::with_span(0.25, 0.45)
         .solve(&s, &mut NoProgress)
         .expect("fem-td runs");
@@ -274,17 +280,7 @@ fn a_light_body_obeys_its_equation_of_motion() {
 #[test]
 fn mass_sets_the_speed_loss_not_the_crest() {
     let run = |mass: f64| {
-        let s = ScenarioSpec {
-            geometry: Some("planar".into()),
-            deadrise_deg: Some(30.0),
-            motion: Some("free-fall".into()),
-            gravity: Some(OnOff(true)),
-            mass_kg: Some(mass),
-            resolution: Some("coarse".into()),
-            ..Default::default()
-        }
-        .resolve()
-        .expect("valid scenario");
+        let s = free_fall(mass);
         let r = FemTdSolver::with_span(0.25, 0.5)
             .solve(&s, &mut NoProgress)
             .expect("fem-td runs");

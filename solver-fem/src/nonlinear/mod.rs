@@ -663,6 +663,18 @@ impl FemNlSolver {
         Err(self.iteration_error(first))
     }
 
+    /// The diagnostics of the last iterate: iterations, residual and ε.
+    fn iterate_diagnostics(&self, iterations: usize, residual: f64) -> Diagnostics {
+        let mut d = Diagnostics {
+            iterations: iterations as u64,
+            residual: Some(residual),
+            ..Diagnostics::default()
+        };
+        d.values
+            .insert("free_surface_tolerance_eps".into(), self.epsilon);
+        d
+    }
+
     /// A failed iteration as the solver's error, with its diagnostics.
     fn iteration_error(&self, e: IterationError) -> SolverError {
         match e {
@@ -678,13 +690,7 @@ impl FemNlSolver {
                 residual,
                 energy_defect,
             } => {
-                let mut d = Diagnostics {
-                    iterations: iterations as u64,
-                    residual: Some(residual),
-                    ..Diagnostics::default()
-                };
-                d.values
-                    .insert("free_surface_tolerance_eps".into(), self.epsilon);
+                let mut d = self.iterate_diagnostics(iterations, residual);
                 d.values.insert("energy_defect".into(), energy_defect);
                 failed(
                     NAME,
@@ -703,13 +709,7 @@ impl FemNlSolver {
                 iterations,
                 residual,
             } => {
-                let mut d = Diagnostics {
-                    iterations: iterations as u64,
-                    residual: Some(residual),
-                    ..Diagnostics::default()
-                };
-                d.values
-                    .insert("free_surface_tolerance_eps".into(), self.epsilon);
+                let mut d = self.iterate_diagnostics(iterations, residual);
                 d.values
                     .insert("free_surface_iterations".into(), iterations as f64);
                 failed(
