@@ -437,8 +437,11 @@ impl splashlab_api::Solver for FemNlSolver {
     }
 
     fn capabilities(&self) -> Capabilities {
-        // About a second per angle (the free-surface iteration): a batch solver.
-        Capabilities::all().with_cost(Cost::Batch)
+        // 0.45–1.4 s of CPU per angle on the release build (the free-surface iteration; 15°,
+        // the slowest, 8.5 s), and the memo makes repeats free: an interactive solver, so the
+        // TUI's full run solves the study's angles with it (a batch one gets the shown
+        // scenario alone).
+        Capabilities::all().with_cost(Cost::Interactive)
     }
 
     fn solve(
