@@ -326,6 +326,14 @@ fn cancellation_is_reported() {
 fn angles_without_a_start_up_are_unsupported() {
     let r = FemTdSolver::new().solve(&scenario(4.0), &mut NoProgress);
     assert!(matches!(r, Err(SolverError::Unsupported { .. })), "{r:?}");
+    // `fem` converges at 12°, but fem-td's march does not (an inverted element of the jet in
+    // the first steps): unsupported, before any solve.
+    match FemTdSolver::new().solve(&scenario(12.0), &mut NoProgress) {
+        Err(SolverError::Unsupported { what, .. }) => {
+            assert!(what.contains("15°–75°"), "{what}")
+        }
+        other => panic!("expected Unsupported, got {other:?}"),
+    }
 }
 
 /// The start-up takes `fem`'s solution with its rescues: the wedge at 55°, whose Generalized

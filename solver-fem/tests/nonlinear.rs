@@ -1,4 +1,4 @@
-//! The fully nonlinear self-similar solver `fem` (planar 15°–75°, cone 17.5°–70°). Constant
+//! The fully nonlinear self-similar solver `fem` (planar 12°–75°, cone 15°–70°). Constant
 //! velocity, gravity off: the flow is self-similar, so one solve per β gives every
 //! coefficient. A nonlinear solve takes 2–15 s in a debug test build on a shared 2-core
 //! machine (30°: ~60 surface iterations; 20°: ~200).
@@ -128,12 +128,15 @@ fn mesh_pool_and_cut_change_little() {
 /// 45° and 50°, 60° 25, 70° 25, 75° 26; cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29, 70°
 /// 29), and the energy balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25°
 /// +0.22 %, 35° 0.00 %, 45° −0.04 %, 55°–70° −0.03 %, 75° −0.02 %; cone 20° +0.72 %, 30°
-/// +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %). Below 20° the jet at the cut is too thin for the jet block's resolution of its
-/// flux: the balance is off by −0.08 % (planar 15°) but +2.4 % (cone 17.5°): 5 % there.
+/// +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %). Below 20° the jet at the cut is too thin
+/// for the jet block's resolution of its flux: the balance is off by +0.75 % (planar 15°),
+/// +4.1 % (planar 12°), +2.4 % (cone 17.5°), +4.1 % (cone 15°): 5 % there (measured since
+/// the Anderson restart: planar 12° in 90 steps, cone 15° in 36).
 /// From 45° the peak pressure is at the keel (z_max/(Vt) = −1).
 #[test]
 fn converges_across_its_range_with_the_energy_balanced() {
     for (geometry, beta) in [
+        ("planar", 12.0),
         ("planar", 15.0),
         ("planar", 25.0),
         ("planar", 35.0),
@@ -142,6 +145,7 @@ fn converges_across_its_range_with_the_energy_balanced() {
         ("planar", 60.0),
         ("planar", 70.0),
         ("planar", 75.0),
+        ("axisymmetric", 15.0),
         ("axisymmetric", 17.5),
         ("axisymmetric", 20.0),
         ("axisymmetric", 30.0),
@@ -181,18 +185,19 @@ fn converges_across_its_range_with_the_energy_balanced() {
 }
 
 /// The ends of the range on the coarse mesh (the TUI's and the fast sweeps' resolution):
-/// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 15°
-/// −0.10 %, +0.02 %; 75° +0.49 %, +0.05 %; cone 17.5° +0.07 %, +0.11 %; 65° +0.78 %,
-/// −0.06 %; the cone at 70° stalls on the coarse mesh and is the default mesh's solution).
+/// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 12°
+/// +0.02 %, +0.01 % (the coarse mesh stalls and the default one solves it); 75° +0.49 %,
+/// +0.05 %; cone 15° −0.01 %, −0.03 % (likewise); 65° +0.78 %, −0.06 %; the cone at 70° stalls
+/// on the coarse mesh and is the default mesh's solution).
 /// The pressure peak at the keel converges slowly under refinement at the top of the range
 /// (default → fine: wedge 75° −0.83 %, cone 67.5° −1.6 %, 70° −2.2 %; the force ≤ 0.03 %):
 /// the keel is a corner of the flow, where the velocity vanishes like r^{π/(π/2+β) − 1}.
 #[test]
 fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
     for (geometry, beta) in [
-        ("planar", 15.0),
+        ("planar", 12.0),
         ("planar", 75.0),
-        ("axisymmetric", 17.5),
+        ("axisymmetric", 15.0),
         ("axisymmetric", 65.0),
         ("axisymmetric", 70.0),
     ] {

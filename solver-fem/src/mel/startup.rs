@@ -92,20 +92,33 @@ pub(crate) fn half_width_ratio(beta: f64, surface: &[[f64; 2]]) -> f64 {
     s_root * beta.cos()
 }
 
+/// The deadrise range of fem-td: `fem`'s nonlinear range, from 15° (wedge) and 17.5° (cone)
+/// up. Measured on the coarse mesh: `fem` converges down to 12° and 15°, but fem-td's march
+/// inverts an element of the thin jet at the wedge's 12° and the cone's 15° in the first
+/// steps, while the wedge at 15° and the cone at 17.5° and 20° run to the hand's edge.
+pub(crate) fn march_range_deg(geometry: splashlab_api::Geometry) -> Option<(f64, f64)> {
+    let lowest = match geometry {
+        splashlab_api::Geometry::Planar => 15.0,
+        splashlab_api::Geometry::Axisymmetric => 17.5,
+    };
+    nonlinear_range_deg(geometry).map(|(lo, hi)| (lo.max(lowest), hi))
+}
+
 pub(crate) fn start_up(
     scenario: &Scenario,
     progress: &mut dyn Progress,
 ) -> Result<StartUp, SolverError> {
     let beta_deg = scenario.deadrise().degrees();
     let geometry = scenario.geometry();
-    let range = nonlinear_range_deg(geometry);
+    let range = march_range_deg(geometry);
     if !range.is_some_and(|(lo, hi)| (lo..=hi).contains(&beta_deg)) {
         let (lo, hi) = range.unwrap_or((0.0, 0.0));
         return Err(SolverError::Unsupported {
             solver: NAME.into(),
             what: format!(
-                "β = {beta_deg}° for the {geometry} geometry: the start-up needs the nonlinear \
-                 similarity solution, which converges at {lo}°–{hi}° only"
+                "β = {beta_deg}° for the {geometry} geometry: fem-td runs at {lo}°–{hi}° only \
+                 (it starts from the nonlinear similarity solution, and below {lo}° its march \
+                 folds the thin jet's elements)"
             ),
         });
     }

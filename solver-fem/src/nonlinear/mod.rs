@@ -295,21 +295,23 @@ pub(crate) fn as_similarity_flow(
 
 const NAME: &str = "fem";
 const DESCRIPTION: &str = "Q8 finite elements: fully nonlinear self-similar entry (free-surface \
-shape iterated to ε = 1e-4, jet cut where thin; wedge 15°–75°, cone 17.5°–70°), quasi-similar \
+shape iterated to ε = 1e-4, jet cut where thin; wedge 12°–75°, cone 15°–70°), quasi-similar \
 body motion; outside that range the Generalized Wagner solution of fem-gwm";
 
 /// The deadrise range, in degrees, where the nonlinear iteration converges to ε at every
-/// resolution (wedge 15°–75°, cone 17.5°–70°; the tests sweep them). Below, the jet is too
-/// thin for the jet block at these densities: the wedge at 12° and the cone at 16° (coarse)
-/// stall near 1e-2, at 5°–7.5° the first grid folds at the keel. Above, the wedge at 77.5°
+/// resolution (wedge 12°–75°, cone 15°–70°; the tests sweep them; 12°–15° and 15°–17.5°
+/// converge since the Anderson restart and the AMD ordering, with energy balances of 1–4.7 %
+/// from the jet's flux through the cut). Below, the jet is too thin for the jet block at these
+/// densities: the wedge at 10° converges on the default and fine meshes only, the cone at
+/// 12.5° fails on the coarse one, at 5°–7.5° the first grid folds at the keel. Above, the wedge at 77.5°
 /// and the cone at 72.5° diverge from their Generalized Wagner start and from their
 /// neighbour's surface: the warm-started jet folds near the cut. Some angles inside need the
 /// continuation in β (the wedge at 55°, whose Generalized Wagner start folds in the first
 /// steps). Outside, the Generalized Wagner solution is reported, with a warning.
 pub fn nonlinear_range_deg(geometry: Geometry) -> Option<(f64, f64)> {
     match geometry {
-        Geometry::Planar => Some((15.0, 75.0)),
-        Geometry::Axisymmetric => Some((17.5, 70.0)),
+        Geometry::Planar => Some((12.0, 75.0)),
+        Geometry::Axisymmetric => Some((15.0, 70.0)),
     }
 }
 
