@@ -1,4 +1,4 @@
-//! The fully nonlinear self-similar solver `fem` (planar 12°–75°, cone 15°–70°). Constant
+//! The fully nonlinear self-similar solver `fem` (planar 12°–81°, cone 15°–80°). Constant
 //! velocity, gravity off: the flow is self-similar, so one solve per β gives every
 //! coefficient. A nonlinear solve takes 2–15 s in a debug test build on a shared 2-core
 //! machine (30°: ~60 surface iterations; 20°: ~200).
@@ -125,10 +125,11 @@ fn mesh_pool_and_cut_change_little() {
 
 /// Across its range the iteration converges to ε = 1e-4 (measured at default resolution:
 /// planar 15° in 148 on the fine mesh after the default one stalls (300 steps without halving the residual), 25° 145, 35° 50, 45° 27, 55° 27 after the continuation from
-/// 45° and 50°, 60° 25, 70° 25, 75° 26; cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29, 70°
-/// 29), and the energy balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25°
-/// +0.22 %, 35° 0.00 %, 45° −0.04 %, 55°–70° −0.03 %, 75° −0.02 %; cone 20° +0.72 %, 30°
-/// +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %). Below 20° the jet at the cut is too thin
+/// 45° and 50°, 60° 25, 70° 25, 75° 26, 78° 17, 81° 19 (the last two with the jet cut at
+/// 1.1 |ST|); cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29, 70° 29, 75° 21, 80° 21), and the
+/// energy balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25° +0.22 %, 35°
+/// 0.00 %, 45° −0.04 %, 55°–70° −0.03 %, 75° −0.02 %, 78° −0.01 %, 81° −0.01 %; cone 20°
+/// +0.72 %, 30° +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %, 75° −0.01 %, 80° −0.00 %). Below 20° the jet at the cut is too thin
 /// for the jet block's resolution of its flux: the balance is off by +0.75 % (planar 15°),
 /// +4.1 % (planar 12°), +2.4 % (cone 17.5°), +4.1 % (cone 15°): 5 % there (measured since
 /// the Anderson restart: planar 12° in 90 steps, cone 15° in 36).
@@ -145,6 +146,8 @@ fn converges_across_its_range_with_the_energy_balanced() {
         ("planar", 60.0),
         ("planar", 70.0),
         ("planar", 75.0),
+        ("planar", 78.0),
+        ("planar", 81.0),
         ("axisymmetric", 15.0),
         ("axisymmetric", 17.5),
         ("axisymmetric", 20.0),
@@ -152,6 +155,8 @@ fn converges_across_its_range_with_the_energy_balanced() {
         ("axisymmetric", 45.0),
         ("axisymmetric", 65.0),
         ("axisymmetric", 70.0),
+        ("axisymmetric", 75.0),
+        ("axisymmetric", 80.0),
     ] {
         let r = FemNlSolver::new()
             .solve(&scenario(geometry, beta, "default", None), &mut NoProgress)
@@ -186,20 +191,20 @@ fn converges_across_its_range_with_the_energy_balanced() {
 
 /// The ends of the range on the coarse mesh (the TUI's and the fast sweeps' resolution):
 /// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 12°
-/// +0.02 %, +0.01 % (the coarse mesh stalls and the default one solves it); 75° +0.49 %,
-/// +0.05 %; cone 15° −0.01 %, −0.03 % (likewise); 65° +0.78 %, −0.06 %; the cone at 70° stalls
-/// on the coarse mesh and is the default mesh's solution).
-/// The pressure peak at the keel converges slowly under refinement at the top of the range
-/// (default → fine: wedge 75° −0.83 %, cone 67.5° −1.6 %, 70° −2.2 %; the force ≤ 0.03 %):
-/// the keel is a corner of the flow, where the velocity vanishes like r^{π/(π/2+β) − 1}.
+/// +0.02 %, +0.01 % (the coarse mesh stalls and the default one solves it); 75° +0.01 %,
+/// +0.05 %; 81° +0.00 %, +0.03 %; cone 15° −0.01 %, −0.03 % (likewise); 65° +0.00 %,
+/// −0.01 %; the cone at 70° and 80° stalls on the coarse mesh and is the default mesh's
+/// solution).
 #[test]
 fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
     for (geometry, beta) in [
         ("planar", 12.0),
         ("planar", 75.0),
+        ("planar", 81.0),
         ("axisymmetric", 15.0),
         ("axisymmetric", 65.0),
         ("axisymmetric", 70.0),
+        ("axisymmetric", 80.0),
     ] {
         let solve_at = |resolution: &str| {
             FemNlSolver::new()
@@ -219,13 +224,63 @@ fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
     }
 }
 
+/// The peak pressure at the keel (from 45° up), mesh-converged: default → fine changes
+/// C_p,max and the force by less than 0.5 % at the top of the range (measured: wedge 75°
+/// −0.00 %, −0.03 %; 81° −0.00 %, −0.00 %; cone 70° and 80° 0.00 %, +0.00 %). The keel is a
+/// corner of the flow where the relative velocity vanishes like r^{λ−1}, λ → 1 as β → 90°,
+/// which the elements cannot carry: the wall interpolant's own value at the keel moved by
+/// −0.83 % (wedge 75°), −1.8 % (81°) and −6.8 % (cone 80°) from default to fine, and was 11 %
+/// (wedge 80°) and 36 % (cone 80°) below the stagnation value now reported there. At 45°,
+/// where λ − 1 = 1/3, the two methods agree: the keel's stagnation value and the wall
+/// interpolant's at the next sample, 2e-4 ζ away, within 0.5 % (measured −0.08 %).
+#[test]
+fn the_keel_pressure_converges_with_the_mesh() {
+    for (geometry, beta) in [
+        ("planar", 75.0),
+        ("planar", 81.0),
+        ("axisymmetric", 70.0),
+        ("axisymmetric", 80.0),
+    ] {
+        let solve_at = |resolution: &str| {
+            FemNlSolver::new()
+                .solve(&scenario(geometry, beta, resolution, None), &mut NoProgress)
+                .unwrap_or_else(|e| panic!("{geometry} {beta}° {resolution}: {e}"))
+        };
+        let (default, fine) = (solve_at("default"), solve_at("fine"));
+        let (d, f) = (coefficients(&default), coefficients(&fine));
+        assert!(
+            (d[1] + 1.0).abs() < 1e-9,
+            "{geometry} {beta}°: peak not at the keel"
+        );
+        for k in [0, 2] {
+            let dev = f[k] / d[k] - 1.0;
+            assert!(
+                dev.abs() < 5e-3,
+                "{geometry} {beta}° quantity {k}: default → fine {dev:+.4}"
+            );
+        }
+    }
+    let r = solve(45.0, "default", None);
+    let (keel, next) = (&r.body_pressure[0], &r.body_pressure[1]);
+    assert!(
+        keel.r_m == 0.0
+            && next.r_m > 0.0
+            && next.r_m < 1e-3 * r.diagnostics.values["penetration_end_m"]
+    );
+    let dev = next.p_pa / keel.p_pa - 1.0;
+    assert!(
+        dev.abs() < 5e-3,
+        "45°: wall interpolant next to the keel {dev:+.4}"
+    );
+}
+
 /// Outside its range `fem` reports the Generalized Wagner solution, says so, and marks
 /// it (`nonlinear` = 0); a cap too small for ε gives `SolverError::Failed` with the
 /// diagnostics of how far it got; cancelling returns within 100 ms.
 #[test]
 fn fallback_failure_and_cancellation() {
     let r = FemNlSolver::new()
-        .solve(&scenario("planar", 80.0, "default", None), &mut NoProgress)
+        .solve(&scenario("planar", 85.0, "default", None), &mut NoProgress)
         .unwrap();
     assert_eq!(r.solver, "fem");
     assert_eq!(r.diagnostics.values["nonlinear"], 0.0);
@@ -303,15 +358,17 @@ fn free_fall_report_is_complete() {
 /// Where the jet is cut does not matter: moving the cut from 1.2 |ST| (the Generalized
 /// Wagner spray root's distance from the keel) to 1.15 |ST| at 20° (a thin jet) and to
 /// 1.3 |ST| at 45° (a thick one, peak at the keel) changes C_p,max, z_max/(Vt) and the force
-/// by less than 0.5 % (measured +0.14 %, +0.34 %, +0.15 %; −0.00 %, 0.00 %, −0.08 %), and
-/// to 1.15 |ST| at 75° (the top of the range, where the residual leaves out 4 δ round the
-/// cut's corner: 0.00 %, 0.00 %, +0.02 %). Limits found: at 20° a cut at 1.25 |ST| stalls at
-/// a residual of 1.05e-4 and at 1.35 at 7e-4 (the jet there is too thin for the jet block);
-/// at 45° a cut at 1.4 |ST| moves the force by −0.55 %; at 75° the start with the cut at
-/// 1.25 |ST| or beyond folds.
+/// by less than 0.5 % (measured +0.14 %, +0.34 %, +0.15 %; −0.00 %, 0.00 %, −0.08 %), to
+/// 1.15 |ST| at 75° (where the residual leaves out 4 δ round the cut's corner: 0.00 %,
+/// 0.00 %, +0.02 %), and from 1.1 (the default above 75°) to 1.05 |ST| at 80° (0.00 %,
+/// 0.00 %, +0.07 %). Limits found: at 20° a cut at 1.25 |ST| stalls at a residual of 1.05e-4
+/// and at 1.35 at 7e-4 (the jet there is too thin for the jet block); at 45° a cut at
+/// 1.4 |ST| moves the force by −0.55 %; at 75° the start with the cut at 1.25 |ST| or beyond
+/// folds; at 77.5° and 80° the cut at 1.2 diverges (the jet's relative speed vanishes before
+/// it, `jet_cut_factor`).
 #[test]
 fn the_cut_changes_little_from_thin_to_thick_jets() {
-    for (beta, cut) in [(20.0, 1.15), (45.0, 1.3), (75.0, 1.15)] {
+    for (beta, cut) in [(20.0, 1.15), (45.0, 1.3), (75.0, 1.15), (80.0, 1.05)] {
         let s = scenario("planar", beta, "default", None);
         let near = coefficients(&FemNlSolver::new().solve(&s, &mut NoProgress).unwrap());
         let far = coefficients(
@@ -323,7 +380,7 @@ fn the_cut_changes_little_from_thin_to_thick_jets() {
             let d = far[k] / near[k] - 1.0;
             assert!(
                 d.abs() < 5e-3,
-                "{beta}° quantity {k}: cut 1.2 → {cut} {d:+.4}"
+                "{beta}° quantity {k}: default cut → {cut} {d:+.4}"
             );
         }
     }

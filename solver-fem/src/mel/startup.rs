@@ -93,15 +93,17 @@ pub(crate) fn half_width_ratio(beta: f64, surface: &[[f64; 2]]) -> f64 {
 }
 
 /// The deadrise range of fem-td: `fem`'s nonlinear range, from 15° (wedge) and 17.5° (cone)
-/// up. Measured on the coarse mesh: `fem` converges down to 12° and 15°, but fem-td's march
-/// inverts an element of the thin jet at the wedge's 12° and the cone's 15° in the first
-/// steps, while the wedge at 15° and the cone at 17.5° and 20° run to the hand's edge.
+/// up to 75° and 70°. Measured on the coarse mesh: `fem` converges down to 12° and 15°, but
+/// fem-td's march inverts an element of the thin jet at the wedge's 12° and the cone's 15°
+/// in the first steps, while the wedge at 15° and the cone at 17.5° and 20° run to the
+/// hand's edge. Above 75° and 70° `fem` converges (its jet cut nearer the root there) but
+/// the march is not verified: its keel rings grow as 1/(3(λ − 1)), six times `fem`'s at 80°.
 pub(crate) fn march_range_deg(geometry: splashlab_api::Geometry) -> Option<(f64, f64)> {
-    let lowest = match geometry {
-        splashlab_api::Geometry::Planar => 15.0,
-        splashlab_api::Geometry::Axisymmetric => 17.5,
+    let (lowest, highest) = match geometry {
+        splashlab_api::Geometry::Planar => (15.0, 75.0),
+        splashlab_api::Geometry::Axisymmetric => (17.5, 70.0),
     };
-    nonlinear_range_deg(geometry).map(|(lo, hi)| (lo.max(lowest), hi))
+    nonlinear_range_deg(geometry).map(|(lo, hi)| (lo.max(lowest), hi.min(highest)))
 }
 
 pub(crate) fn start_up(
@@ -170,7 +172,7 @@ pub(crate) fn start_up(
     let domain = Domain {
         beta,
         r_s,
-        r_cut: fem.cut_factor() * r_s,
+        r_cut: fem.cut_factor(geometry, beta_deg) * r_s,
         r_far,
         density,
         jet: jet_density,

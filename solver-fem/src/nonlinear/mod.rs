@@ -295,23 +295,46 @@ pub(crate) fn as_similarity_flow(
 
 const NAME: &str = "fem";
 const DESCRIPTION: &str = "Q8 finite elements: fully nonlinear self-similar entry (free-surface \
-shape iterated to ε = 1e-4, jet cut where thin; wedge 12°–75°, cone 15°–70°), quasi-similar \
+shape iterated to ε = 1e-4, jet cut where thin; wedge 12°–81°, cone 15°–80°), quasi-similar \
 body motion; outside that range the Generalized Wagner solution of fem-gwm";
 
 /// The deadrise range, in degrees, where the nonlinear iteration converges to ε at every
-/// resolution (wedge 12°–75°, cone 15°–70°; the tests sweep them; 12°–15° and 15°–17.5°
+/// resolution (wedge 12°–81°, cone 15°–80°; the tests sweep them; 12°–15° and 15°–17.5°
 /// converge since the Anderson restart and the AMD ordering, with energy balances of 1–4.7 %
-/// from the jet's flux through the cut). Below, the jet is too thin for the jet block at these
-/// densities: the wedge at 10° converges on the default and fine meshes only, the cone at
-/// 12.5° fails on the coarse one, at 5°–7.5° the first grid folds at the keel. Above, the wedge at 77.5°
-/// and the cone at 72.5° diverge from their Generalized Wagner start and from their
-/// neighbour's surface: the warm-started jet folds near the cut. Some angles inside need the
-/// continuation in β (the wedge at 55°, whose Generalized Wagner start folds in the first
-/// steps). Outside, the Generalized Wagner solution is reported, with a warning.
+/// from the jet's flux through the cut; above 75° and 70° with the jet cut nearer the root,
+/// [`jet_cut_factor`]). Below, the jet is too thin for the jet block at these densities: the
+/// wedge at 10° converges on the default and fine meshes only, the cone at 12.5° fails on
+/// the coarse one, at 5°–7.5° the first grid folds at the keel. Above, the cone at 81° fails
+/// on the coarse mesh (the default one converges through the fine one). Some angles inside
+/// need the continuation in β (the wedge at 55°, whose Generalized Wagner start folds in the
+/// first steps) or the next finer mesh (the cone at 70° and 80° on the coarse one). Outside,
+/// the Generalized Wagner solution is reported, with a warning.
 pub fn nonlinear_range_deg(geometry: Geometry) -> Option<(f64, f64)> {
     match geometry {
-        Geometry::Planar => Some((12.0, 75.0)),
-        Geometry::Axisymmetric => Some((15.0, 70.0)),
+        Geometry::Planar => Some((12.0, 81.0)),
+        Geometry::Axisymmetric => Some((15.0, 80.0)),
+    }
+}
+
+/// Where the jet is cut by default, over the Generalized Wagner spray root's |ST|: 1.2
+/// (there the jet is thin and the iteration converges fastest), and 1.1 for the steep
+/// wedges above 75° and cones above 70°. Their jets are slow: the relative speed along the
+/// surface, q = √(|ξ|² − 2Φ) of (N5), falls toward the cut and vanishes before 1.2 |ST|.
+/// Measured on the Generalized Wagner start of the wedge at 77.5° (default mesh): q = 0 on
+/// the last 8 surface nodes before the cut at 1.2 (the first residual is 2e8 and the
+/// iteration diverges), q from 0.116 down to 0.080 at J with the cut at 1.1 (converges in 17
+/// steps). Where both converge the two cuts agree to 0.1 %: the wedge at 75° gives the same
+/// C_p,max and a force 0.08 % higher with 1.1, the cone at 70° 0.00 % and +0.10 %.
+pub(crate) fn jet_cut_factor(geometry: Geometry, beta_deg: f64) -> f64 {
+    let steep_from = match geometry {
+        Geometry::Planar => 75.0,
+        Geometry::Axisymmetric => 70.0,
+    };
+    // A tolerance for β that went through tan and atan.
+    if beta_deg > steep_from + 1e-6 {
+        1.1
+    } else {
+        1.2
     }
 }
 
@@ -326,7 +349,8 @@ const CONTINUATION_STEPS: usize = 2;
 pub struct FemNlSolver {
     epsilon: f64,
     max_iterations: usize,
-    cut_factor: f64,
+    /// Where the jet is cut, over |ST|_GWM; None: [`jet_cut_factor`].
+    cut_factor: Option<f64>,
     /// Whether solutions are kept for later calls with the same problem (see
     /// `nonlinear_flow`); off for benchmarks, which must time the solve.
     memo: bool,
@@ -337,7 +361,7 @@ impl Default for FemNlSolver {
         FemNlSolver {
             epsilon: crate::similarity::DEFAULT_EPSILON,
             max_iterations: 1000,
-            cut_factor: 1.2,
+            cut_factor: None,
             memo: true,
         }
     }
@@ -372,21 +396,19 @@ impl FemNlSolver {
         }
     }
 
-    /// Where the jet is cut, over the Generalized Wagner spray root's |ST|.
-    pub(crate) fn cut_factor(&self) -> f64 {
+    /// Where the jet is cut at deadrise `beta_deg`, over the Generalized Wagner spray root's
+    /// |ST|.
+    pub(crate) fn cut_factor(&self, geometry: Geometry, beta_deg: f64) -> f64 {
         self.cut_factor
+            .unwrap_or_else(|| jet_cut_factor(geometry, beta_deg))
     }
 
-    /// A solver cutting the jet at another distance from the keel, in units of the
-    /// Generalized Wagner spray root's |ST| (default 1.2, where the jet is thin and the
-    /// iteration converges fastest; clamped to [1.15, 1.6]).
+    /// A solver cutting the jet at another distance from the keel at every β, in units of
+    /// the Generalized Wagner spray root's |ST| (default: [`jet_cut_factor`]; clamped to
+    /// [1.05, 1.6]).
     pub fn with_cut(cut_factor: f64) -> Self {
         FemNlSolver {
-            cut_factor: if cut_factor.is_finite() {
-                cut_factor.clamp(1.15, 1.6)
-            } else {
-                1.2
-            },
+            cut_factor: cut_factor.is_finite().then(|| cut_factor.clamp(1.05, 1.6)),
             ..Self::default()
         }
     }
@@ -576,6 +598,7 @@ impl FemNlSolver {
         let pool = scenario.pool();
         let c_end = scenario.wall_length_m() * scenario.deadrise().radians().cos();
         let setup_for = |gwm: &GwmSolution, f: f64| {
+            let b_deg = gwm.tan_beta.atan().to_degrees();
             let (density, jet_density) = densities(f);
             let r_s = gwm.xi_c.hypot(gwm.eta_c + 1.0);
             let r_far = pool.half_width_m.min(pool.depth_m) / c_end * gwm.xi_c;
@@ -584,7 +607,7 @@ impl FemNlSolver {
                 tan_beta: gwm.tan_beta,
                 density,
                 jet_density,
-                cut_factor: self.cut_factor,
+                cut_factor: self.cut_factor(scenario.geometry(), b_deg),
                 far_factor: r_far / r_s,
                 epsilon: self.epsilon,
                 max_iterations: self.max_iterations,

@@ -61,6 +61,28 @@ fn p_hat(phi: f64, x: [f64; 2], g: [f64; 2]) -> f64 {
     -(phi - (x[0] * g[0] + x[1] * g[1]) + 0.5 * (g[0] * g[0] + g[1] * g[1]))
 }
 
+/// The keel T = (0, −1), from the wall sample `nearest` to it. T is a stagnation point of
+/// the relative flow: near the corner Φ − Φ_T ∝ r^λ with λ = π/(π/2 + β) > 1 on the
+/// wedge's half (for the cone a Legendre exponent between 1 and 2, likewise > 1), so the
+/// relative velocity vanishes like r^{λ−1} and ∇Φ = (0, −1), the body's, at T; Bernoulli
+/// there gives exactly
+///   p̂_T = −(Φ_T − ξ_T·∇Φ + ½|∇Φ|²) = ½ − Φ_T.                                     (N6)
+/// The elements cannot carry r^{λ−1}: as λ → 1 (β → 90°) it falls off too slowly, and the
+/// keel value of the edge interpolant comes out low and mesh-dependent (measured, coarse /
+/// default / fine: wedge 80° p̂ 0.5289 / 0.5239 / 0.5156, cone 80° 0.3256 / 0.3256 / 0.3034),
+/// while Φ_T is smooth and converged (−0.09196 / −0.09194 / −0.09194 and −0.00979 on every
+/// mesh), so (N6) gives 0.5919 and 0.5098. At 45° the two agree to 0.07 % (1.3524 against
+/// 1.3534). Φ_T is the nearest sample's, at a distance of 1.5 r₀ ≈ 1e-4 |ST|: Φ moves by
+/// O(r^λ) there, 1e-5 of p̂.
+fn keel_stagnation(nearest: WallSample) -> WallSample {
+    let x = [0.0, -1.0];
+    WallSample {
+        x,
+        p_hat: p_hat(nearest.phi, x, [0.0, -1.0]),
+        phi: nearest.phi,
+    }
+}
+
 /// Loads on the body edges, sampled densely for the profile and the peak.
 pub(crate) fn wall_loads(
     mesh: &Mesh,
@@ -111,6 +133,8 @@ pub(crate) fn wall_loads(
     // The wall proper, not the keel's rounding arc of radius r₀.
     wall.retain(|w| w.x[0].hypot(w.x[1] + 1.0) > 1.5 * r0);
     wall.sort_by(|p, q| p.x[0].total_cmp(&q.x[0]));
+    let first = *wall.first().ok_or(FemError::Mesh("no wall".into()))?;
+    wall.insert(0, keel_stagnation(first));
     let peak = wall
         .iter()
         .copied()

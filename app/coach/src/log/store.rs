@@ -292,6 +292,20 @@ fn check_version(path: &Path, conn: &Connection, v: i64) -> LogResult<()> {
     Ok(())
 }
 
+/// The schema version, checked ([`check_version`]), with the version and the tables read in
+/// one snapshot (a read transaction): another process's first migration, which creates the
+/// tables and sets the version in one transaction, is then seen either wholly or not at all.
+/// Read one after the other outside a transaction, a version of 0 read just before that
+/// commit and the tables just after it made a fresh log look like another program's database.
+fn checked_version(path: &Path, conn: &Connection) -> LogResult<i64> {
+    let err = db_error(path);
+    let tx = conn.unchecked_transaction().map_err(&err)?;
+    let v = user_version(&tx).map_err(&err)?;
+    check_version(path, &tx, v)?;
+    tx.commit().map_err(&err)?;
+    Ok(v)
+}
+
 /// A database's directory must exist, except splashlab's own data directory, made on first use:
 /// a mistyped `--db typo/dir/log.sqlite3` is an error rather than a new directory tree.
 fn ensure_directory(path: &Path) -> LogResult<()> {
@@ -443,8 +457,7 @@ impl Store {
         let conn = Connection::open(path).map_err(&err)?;
         prepare(&conn).map_err(&err)?;
         // The version first: a database that is refused is left exactly as it was found.
-        let v = user_version(&conn).map_err(&err)?;
-        check_version(path, &conn, v)?;
+        let v = checked_version(path, &conn)?;
         let mode: String = conn
             .query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))
             .map_err(&err)?;
@@ -532,8 +545,7 @@ impl Store {
         if mode == ReadMode::Writer {
             conn.pragma_update(None, "query_only", true).map_err(&err)?;
         }
-        let v = user_version(&conn).map_err(&err)?;
-        check_version(path, &conn, v)?;
+        let v = checked_version(path, &conn)?;
         if v == 0 {
             // An empty file (or a database without the table): nothing was ever logged.
             return Err(LogError::NoLog {
@@ -568,7 +580,8 @@ impl Store {
         if v == SCHEMA_VERSION {
             return Ok(());
         }
-        check_version(&self.path, &self.conn, v)?;
+        // Checked in the write transaction below (outside it, the version and the tables
+        // could be read on either side of another process's migration).
         let tx = self
             .conn
             .transaction_with_behavior(TransactionBehavior::Immediate)
