@@ -8,13 +8,13 @@
 //! Reached (planar wedge, coarse; fem-td against fem on the same scenario), measured on
 //! 2 shared cores:
 //! - 30°, the default run from ζ = 0.25 ζ_end to the hand's edge (ζ grows fourfold, 293 RK4
-//!   steps, about 18 s): c/(Vt) −0.09 %, F/(ρV³t) +0.14 %, C_p,max +0.60 %, energy balance
-//!   +0.32 %;
-//! - 45°, ζ from 0.25 ζ_end until c = 0.45 L cos β (84 steps, about 6 s): c/(Vt) −0.05 %,
-//!   F/(ρV³t) −0.71 %, C_p,max −0.39 %, energy −0.58 %.
+//!   steps, about 18 s): c/(Vt) −0.04 %, F/(ρV³t) +0.35 %, C_p,max +0.76 %, energy balance
+//!   +0.46 %;
+//! - 45°, ζ from 0.25 ζ_end until c = 0.45 L cos β (84 steps, about 6 s): c/(Vt) −0.04 %,
+//!   F/(ρV³t) −0.18 %, C_p,max −0.17 % (the keel's stagnation pressure), energy −0.05 %.
 //!
-//! The asserts use 1 % for c/(Vt), F/(ρV³t) and the energy balance, 2 % for C_p,max (the
-//! peak sits at the spray root, where the surface turns, and drifts most). Not reached: at
+//! The asserts use 1 % for all four (C_p,max at 30° sits at the spray root, where the
+//! surface turns, and drifts most). Not reached: at
 //! 20° the same coarse run is off by +2.7 % (F), +5.7 % (C_p,max), +4.9 % (energy), already
 //! +2.0 % and +3.3 % on the start-up state, so 20° is not tested against fem here; a test
 //! checks where that error comes from instead (the start-up's surface data at the spray
@@ -111,7 +111,7 @@ fn stays_self_similar(beta: f64) {
         );
     }
     let (a, b) = (value(td, "cp_max"), value(nl, "cp_max"));
-    assert!(rel(a, b) < 0.02, "{beta}°: C_p,max: fem-td {a}, fem {b}");
+    assert!(rel(a, b) < 0.01, "{beta}°: C_p,max: fem-td {a}, fem {b}");
     // The reported wall pressure carries the same peak.
     let v = td.history[0].velocity_m_s;
     let p_max = td
@@ -338,10 +338,9 @@ fn angles_without_a_start_up_are_unsupported() {
 
 /// The start-up takes `fem`'s solution with its rescues: the wedge at 55°, whose Generalized
 /// Wagner start folds (before, fem-td ended there in `Failed`), starts from `fem`'s
-/// continuation in β. Its force is within 2 % of `fem`'s: 55° is above the 10°–45° where
-/// fem-td is held to 1 %, and it is off by −1.5 % from the first steps (measured on this short
-/// run; −1.8 % at the hand's edge, energy −1.6 %, release CLI): the keel's corner flow,
-/// which fem-td's extra keel rings (from 60°) resolve, solver-fem/README.md §8.4.
+/// continuation in β. Its force is within 0.5 % of `fem`'s (measured −0.03 % on this short
+/// run; it was −1.5 % before the keel's bracket took the body's tangential velocity,
+/// solver-fem/README.md §8.4).
 #[test]
 fn the_start_up_has_fems_rescues() {
     let s = scenario(55.0);
@@ -356,14 +355,23 @@ fn the_start_up_has_fems_rescues() {
         value(&td, "force_coefficient"),
         value(&nl, "force_coefficient"),
     );
-    assert!(rel(a, b) < 0.02, "55°: F/(ρV³t): fem-td {a}, fem {b}");
+    eprintln!(
+        "55°: F/(ρV³t): fem-td {a:.6}, fem {b:.6}, {:+.3} %",
+        100.0 * (a / b - 1.0)
+    );
+    assert!(rel(a, b) < 5e-3, "55°: F/(ρV³t): fem-td {a}, fem {b}");
 }
 
-/// Where the pressure peak is at the keel and the flow there is nearly a corner flow (75°),
-/// fem-td's mesh carries more rings round the keel (four times `fem`'s): its force at the
-/// start is then within 1.5 % of `fem`'s (measured −0.64 %; with `fem`'s rings −7.8 %).
+/// Where the pressure peak is at the keel and the flow there is nearly a corner flow (75°,
+/// λ − 1 = 1/11), the keel is a stagnation point of the flow relative to the body: the
+/// bracket of the wall's curvature load takes the body's tangential velocity there, and the
+/// keel's pressure comes from the rate of φ at the keel (solver-fem/README.md §8.1). On
+/// `fem`'s mesh the force at the start is then within 0.5 % of `fem`'s (measured +0.02 %;
+/// with the elements' tangential velocity at the keel −7.8 %, and −0.64 % with four times
+/// the rings), and the peak pressure, at the keel, within 1 % (measured −0.07 %, and −0.07 % at
+/// the hand's edge; from the acceleration potential's own keel value C_p was 1.06 against 1.30).
 #[test]
-fn the_keel_rings_hold_the_force_at_75_degrees() {
+fn the_keel_corner_holds_force_and_pressure_at_75_degrees() {
     let s = scenario(75.0);
     let nl = FemNlSolver::default()
         .solve(&s, &mut NoProgress)
@@ -374,7 +382,21 @@ fn the_keel_rings_hold_the_force_at_75_degrees() {
     let h = &td.history[td.history.len() - 1];
     let cf = h.force_n / (998.0 * h.velocity_m_s.powi(2) * h.penetration_m);
     let b = value(&nl, "force_coefficient");
-    assert!(rel(cf, b) < 0.015, "75°: F/(ρV³t): fem-td {cf}, fem {b}");
+    eprintln!(
+        "75°: F/(ρV³t) at the start: fem-td {cf:.6}, fem {b:.6}, {:+.3} %",
+        100.0 * (cf / b - 1.0)
+    );
+    assert!(rel(cf, b) < 5e-3, "75°: F/(ρV³t): fem-td {cf}, fem {b}");
+    let (a, b) = (value(&td, "cp_max"), value(&nl, "cp_max"));
+    eprintln!(
+        "75°: C_p,max: fem-td {a:.6}, fem {b:.6}, {:+.3} %",
+        100.0 * (a / b - 1.0)
+    );
+    assert!(rel(a, b) < 0.01, "75°: C_p,max: fem-td {a}, fem {b}");
+    assert_eq!(
+        td.body_pressure[0].r_m, 0.0,
+        "the keel leads the wall pressure"
+    );
 }
 
 /// A 30° planar coarse scenario with the given entry speed (None: the default 10 m platform),

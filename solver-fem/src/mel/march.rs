@@ -126,6 +126,8 @@ pub(crate) struct Evaluation {
     pub(crate) normal: Vec<[f64; 2]>,
     /// Each marker's line direction m of (M1).
     pub(crate) lines: Vec<[f64; 2]>,
+    /// φ at the keel (the mesh node nearest (0, −ζ)), for the keel's stagnation pressure.
+    pub(crate) phi_keel: f64,
 }
 
 /// The marching machinery: constants, the remesher, the reused Laplace system.
@@ -268,7 +270,15 @@ impl Marcher {
         if !ok || rates.phi.iter().any(|p| !p.is_finite()) {
             return Err(MelError::NonFinite("stage rates"));
         }
+        // The keel's node: the highest node on the axis, the bottom of the keel's rounding
+        // arc (the nodes of the arc are all r₀ from T; this one is the same node at every
+        // stage).
+        let phi_keel = (0..stage.mesh.nodes.len())
+            .filter(|&k| stage.mesh.nodes[k][0].abs() <= 1e-12 * s.zeta)
+            .max_by(|&a, &b| stage.mesh.nodes[a][1].total_cmp(&stage.mesh.nodes[b][1]))
+            .map_or(0.0, |k| pot.phi[k]);
         Ok(Evaluation {
+            phi_keel,
             rates,
             force,
             added_mass: loads.added_mass,

@@ -15,6 +15,15 @@
 //!   ∫ (…) N_A r^a ds = U_n ( [r^a φ_s N_A] − ∫ r^a φ_s N_A' ds + a ∫ n_r U_n N_A ds ),  (P3)
 //! the bracket at the keel end only (the far end is the cut, a Dirichlet node). The keel's
 //! rounding arc of radius r₀ (where the fluid moves with the body, ∇∇φ ≈ 0) adds nothing.
+//! The keel is a stagnation point of the flow relative to the body (φ minus the body's motion
+//! goes like r^λ, λ = 2π/(π + 2β) > 1), so the bracket's φ_s is the body's own U·e there,
+//! exactly; the elements' φ_s at the keel end, which cannot carry the r^{λ−1} corner
+//! behaviour, made this point load, and with it the force and the energy balance, wrong at
+//! steep β (measured, coarse, to the hand's edge, F/(ρV³t) against `fem` with the elements'
+//! φ_s and 1, 2, 4 times `fem`'s keel rings / with U·e and `fem`'s rings: 45° −0.70 / −0.17 %,
+//! 60° −1.05 / −0.34 %, 75° −0.87 / −0.23 % (−7.8 % with `fem`'s rings); energy −0.59 /
+//! −0.06 %, −0.78 / −0.06 %, −0.63 / +0.03 %; 30° and 20° move by 0.08 % and 0.01 %). With
+//! U·e the ring count no longer matters (75°: −0.23 % with `fem`'s rings and twice as many).
 //! On the cut, where φ is the thin-jet profile (P4), φ_t comes from that profile's rate
 //! (P5), not from p = 0 (the jet is not thin enough there for the pressure to have
 //! vanished). φ_t = φ_t⁰ + V̇ ψ: φ_t⁰ with U̇ = 0, ψ the unit-acceleration potential (ψ = 0
@@ -374,9 +383,9 @@ fn curvature_load(c: &FlowConstants, s: &StageMesh, body: BodyState, phi: &[f64]
     let n_wall = [-c.beta.sin(), c.beta.cos()];
     let u_n = -body.v * n_wall[1];
     let a = c.a as f64;
-    // The keel end of the straight wall: its lowest node and φ_s there (planar only; r^a = 0
-    // at the keel of the cone).
-    let mut keel: Option<(usize, f64, f64)> = None;
+    // The keel end of the straight wall: its lowest node (planar only; r^a = 0 at the keel of
+    // the cone), where φ_s is the body's U·e (the stagnation point, above).
+    let mut keel: Option<(usize, f64)> = None;
     for edge in s.mesh.edges(BoundaryKind::Body) {
         let coords = s.mesh.edge_coords(edge);
         if !on_straight_wall(c, body.zeta, &coords) {
@@ -407,19 +416,15 @@ fn curvature_load(c: &FlowConstants, s: &StageMesh, body: BodyState, phi: &[f64]
             for (k, &node) in edge.nodes.iter().enumerate() {
                 let x = coords[k];
                 let s_wall = x[0] * e[0] + (x[1] + body.zeta) * e[1];
-                if keel.is_none_or(|(_, s0, _)| s_wall < s0) {
-                    let (_, dn) = edge_shape([-1.0, 0.0, 1.0][k]);
-                    let dx = (0..3).fold([0.0; 2], |acc, q| {
-                        [acc[0] + dn[q] * coords[q][0], acc[1] + dn[q] * coords[q][1]]
-                    });
-                    let dphi: f64 = (0..3).map(|q| dn[q] * vals[q]).sum();
-                    let along = dx[0] * e[0] + dx[1] * e[1];
-                    keel = Some((node, s_wall, dphi / along));
+                if keel.is_none_or(|(_, s0)| s_wall < s0) {
+                    keel = Some((node, s_wall));
                 }
             }
         }
     }
-    if let Some((node, _, phi_s)) = keel {
+    if let Some((node, _)) = keel {
+        // U·e with U = (0, −V).
+        let phi_s = -body.v * e[1];
         load[node] -= u_n * phi_s;
     }
     load
@@ -566,7 +571,12 @@ pub(crate) fn wall_loads(
     let (mut force0, mut added_mass) = (0.0, 0.0);
     let mut samples = Vec::new();
     let u_wall = [0.0, -body.v];
-    let r0 = 1.5e-4 * body.zeta;
+    // Wall samples from 10 r₀ (r₀ = 1.5e-4 ζ, the keel's rounding) on. Nearer, the element
+    // pressure carries the local response to the point load of (P3)'s bracket at the keel
+    // node: measured at 45° (coarse, end of the run) it swings from −5.4 % (on the rounding
+    // arc) to +2.6 % (at 2.9e-4 ζ) about `fem`'s wall pressure and settles within 0.2 % of it
+    // beyond 1e-3 ζ. The keel itself is the report's stagnation value (report.rs (R1)).
+    let r0 = 1.5e-3 * body.zeta;
     for edge in s.mesh.edges(BoundaryKind::Body) {
         let coords = s.mesh.edge_coords(edge);
         let at = |q: f64| {

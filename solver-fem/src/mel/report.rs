@@ -75,14 +75,31 @@ fn profile(state: &State) -> Vec<SurfacePoint> {
         .collect()
 }
 
-/// The largest pressure coefficient on the wall, p/(½ρV²).
-fn cp_max(c: &FlowConstants, state: &State, e: &Evaluation) -> f64 {
+/// The keel's pressure from the rate `rate` = dφ_T/dt of φ at the keel following the body.
+/// The keel is a stagnation point of the flow relative to the body (φ minus the body's motion
+/// goes like r^λ there, λ = 2π/(π + 2β) > 1), so ∇φ = U = (0, −V) at T, dφ_T/dt = φ_t + U·∇φ
+/// = φ_t + V², and Bernoulli gives
+///   p_T = −ρ(dφ_T/dt − ½V² + g z_T).                                                   (R1)
+/// (`fem`'s (N6) in physical terms.) φ_t's own value at the keel converges slowly (it
+/// carries the corner's r^{λ−1}: C_p there came out 1.94 at 60° and 1.06 at 75° on the coarse
+/// mesh against `fem`'s 1.81 and 1.30), φ_T does not.
+fn keel_pressure(c: &FlowConstants, s: &State, rate: f64) -> f64 {
+    -c.rho * (rate - 0.5 * s.v * s.v - c.g * s.zeta)
+}
+
+/// The shortest interval, as a share of the time, over which dφ_T/dt is taken for (R1), and
+/// how many records are kept to find it (a step is at most 2 % of ζ/V).
+const KEEL_RATE_SPAN: f64 = 5e-3;
+const KEEL_RECORDS: usize = 8;
+
+/// The largest pressure coefficient on the wall, p/(½ρV²), the keel's `p_keel` included.
+fn cp_max(c: &FlowConstants, state: &State, e: &Evaluation, p_keel: f64) -> f64 {
     let v_dot = e.rates.v_dot;
     e.loads
         .samples
         .iter()
         .map(|s| s.p0 + s.p_per_v_dot * v_dot)
-        .fold(f64::NEG_INFINITY, f64::max)
+        .fold(p_keel, f64::max)
         / (0.5 * c.rho * state.v * state.v)
 }
 
@@ -148,6 +165,9 @@ pub(crate) struct Recorder {
     start_volume_coefficient: f64,
     start_coefficients: Option<[f64; 4]>,
     start_energy_coefficients: Option<(f64, f64)>,
+    /// The last few recorded (t, φ_T), and dφ_T/dt at the last, for (R1).
+    keel_last: Vec<(f64, f64)>,
+    keel_rate: f64,
 }
 
 impl Recorder {
@@ -182,6 +202,8 @@ impl Recorder {
             start_volume_coefficient: 0.0,
             start_coefficients: None,
             start_energy_coefficients: None,
+            keel_last: Vec::new(),
+            keel_rate: 0.0,
         }
     }
 
@@ -190,12 +212,31 @@ impl Recorder {
         [
             half_width(&self.c, s) / s.zeta,
             e.force / (self.c.rho * s.v * s.v * s.zeta.powi(1 + self.c.a)),
-            cp_max(&self.c, s, e),
+            cp_max(&self.c, s, e, keel_pressure(&self.c, s, self.keel_rate)),
             crest(s) / s.zeta,
         ]
     }
 
     pub(crate) fn record(&mut self, s: &State, e: &Evaluation) {
+        // dφ_T/dt over the last recorded interval of at least KEEL_RATE_SPAN of the time
+        // (exact where φ_T ∝ t, the constant-speed entry): the step landed on the end can be
+        // 1e-5 of it, and over such a step the smoothing's jitter of φ_T would dominate (C_p
+        // at 75° came out 1.155 instead of 1.301). At the start-up, the similarity solution's
+        // φ_T = VζΦ_T gives V φ_T/ζ.
+        let anchor = self
+            .keel_last
+            .iter()
+            .rev()
+            .find(|(t0, _)| *t0 <= s.t * (1.0 - KEEL_RATE_SPAN))
+            .copied();
+        self.keel_rate = match anchor {
+            Some((t0, phi0)) => (e.phi_keel - phi0) / (s.t - t0),
+            None => s.v * e.phi_keel / s.zeta,
+        };
+        if self.keel_last.len() >= KEEL_RECORDS {
+            self.keel_last.remove(0);
+        }
+        self.keel_last.push((s.t, e.phi_keel));
         if self.energy0.is_none() {
             self.energy0 = Some((e.kinetic, e.potential));
             self.min_quality = min_quality(e);
@@ -254,15 +295,17 @@ impl Recorder {
             0.0
         };
         let v_dot = e.rates.v_dot;
-        let body_pressure = e
-            .loads
-            .samples
-            .iter()
-            .map(|w| BodyPressurePoint {
+        let keel = BodyPressurePoint {
+            r_m: 0.0,
+            z_m: -s.zeta,
+            p_pa: keel_pressure(&self.c, s, self.keel_rate),
+        };
+        let body_pressure = std::iter::once(keel)
+            .chain(e.loads.samples.iter().map(|w| BodyPressurePoint {
                 r_m: w.x[0],
                 z_m: w.x[1],
                 p_pa: w.p0 + w.p_per_v_dot * v_dot,
-            })
+            }))
             .collect();
         let coefficients = self.coefficients(s, e);
         let start = self.start_coefficients.unwrap_or(coefficients);

@@ -17,26 +17,6 @@ use crate::similarity::{failed, similarity_problem, wetting_iteration, DEFAULT_E
 use super::remesh::Remesher;
 use super::NAME;
 
-/// How many times `fem`'s rings round the keel fem-td's mesh has (geometrically graded from
-/// the keel's rounding r₀ to 0.6 |ST|). fem-td's pressure comes from φ_t, whose wall
-/// condition carries the second derivatives of φ, and near the keel φ − (the body's motion)
-/// goes like r^λ, λ = 2π/(π + 2β) (the corner between the axis and the wall): the
-/// derivatives fall off slowly, the more so as β grows (λ − 1 = 1/3 at 45°, 1/5 at 60°, 1/11
-/// at 75°). The factor is the nearest integer to 1/(3(λ − 1)), at least 1: 45° and below keep
-/// `fem`'s rings, 60° gets 2, 70° 3, 75° 4. Measured on the wedge at 75° (coarse), F/(ρV³t)
-/// at the first step against `fem`'s: −7.80 % with `fem`'s rings, −2.36, −1.11, −0.64 % with
-/// 2, 3, 4 times as many (second order in the ring count; refining the rays near the wall,
-/// the jet block or the outer rings changed it by less than 0.03 %). At 45° more rings help
-/// the force (−0.40 → −0.04 %) but move the keel's C_p,max away from `fem`'s mesh-converged
-/// 2.704 (2.698 → 2.760 → 2.774 with 1, 2, 3 times the rings): fem-td's pressure at the keel
-/// itself is not resolved by rings alone (solver-fem/README.md §8.4), so below 45° the rings
-/// stay.
-fn keel_ring_factor(beta: f64) -> usize {
-    use std::f64::consts::PI;
-    let lambda_minus_1 = (PI - 2.0 * beta) / (PI + 2.0 * beta);
-    (1.0 / (3.0 * lambda_minus_1.max(1e-3))).round().max(1.0) as usize
-}
-
 /// The self-similar start.
 #[derive(Debug, Clone)]
 pub(crate) struct StartUp {
@@ -97,7 +77,7 @@ pub(crate) fn half_width_ratio(beta: f64, surface: &[[f64; 2]]) -> f64 {
 /// fem-td's march inverts an element of the thin jet at the wedge's 12° and the cone's 15°
 /// in the first steps, while the wedge at 15° and the cone at 17.5° and 20° run to the
 /// hand's edge. Above 75° and 70° `fem` converges (its jet cut nearer the root there) but
-/// the march is not verified: its keel rings grow as 1/(3(λ − 1)), six times `fem`'s at 80°.
+/// the march is not verified.
 pub(crate) fn march_range_deg(geometry: splashlab_api::Geometry) -> Option<(f64, f64)> {
     let (lowest, highest) = match geometry {
         splashlab_api::Geometry::Planar => (15.0, 75.0),
@@ -126,11 +106,10 @@ pub(crate) fn start_up(
     }
     let (setup, _) = similarity_problem(scenario, DEFAULT_EPSILON, 40);
     let gwm = wetting_iteration(NAME, &setup, progress)?;
-    // The meshes of `fem` at this resolution, with more rings round the keel.
-    let (mut density, jet_density) = densities(density_factor(scenario.resolution()));
+    // The meshes of `fem` at this resolution.
+    let (density, jet_density) = densities(density_factor(scenario.resolution()));
     let pool = scenario.pool();
     let beta = scenario.deadrise().radians();
-    density.m_in *= keel_ring_factor(beta);
     let c_end = scenario.wall_length_m() * beta.cos();
     let r_s = gwm.xi_c.hypot(gwm.eta_c + 1.0);
     let r_far = pool.half_width_m.min(pool.depth_m) / c_end * gwm.xi_c;
