@@ -28,7 +28,8 @@ use solver_fem::{FemNlSolver, FemTdSolver};
 use splashlab_api::SplashReport;
 use splashlab_api::{NoProgress, OnOff, Progress, Scenario, ScenarioSpec, Solver, SolverError};
 
-fn scenario(beta: f64) -> Scenario {
+/// A planar coarse scenario at constant speed without gravity.
+fn spec(beta: f64) -> ScenarioSpec {
     ScenarioSpec {
         geometry: Some("planar".into()),
         deadrise_deg: Some(beta),
@@ -37,8 +38,10 @@ fn scenario(beta: f64) -> Scenario {
         resolution: Some("coarse".into()),
         ..Default::default()
     }
-    .resolve()
-    .expect("valid scenario")
+}
+
+fn scenario(beta: f64) -> Scenario {
+    spec(beta).resolve().expect("valid scenario")
 }
 
 /// The runs shared by the tests: fem-td and fem at 30° (to the hand's edge) and 45° (a
@@ -330,7 +333,7 @@ fn angles_without_a_start_up_are_unsupported() {
     // the first steps): unsupported, before any solve.
     match FemTdSolver::new().solve(&scenario(12.0), &mut NoProgress) {
         Err(SolverError::Unsupported { what, .. }) => {
-            assert!(what.contains("15°–75°"), "{what}")
+            assert!(what.contains("15°–81°"), "{what}")
         }
         other => panic!("expected Unsupported, got {other:?}"),
     }
@@ -397,6 +400,41 @@ fn the_keel_corner_holds_force_and_pressure_at_75_degrees() {
         td.body_pressure[0].r_m, 0.0,
         "the keel leads the wall pressure"
     );
+}
+
+/// The top of the range, the pointed hands' 80° (wedge and cone), on a short run: the force
+/// and the keel's pressure within 0.5 % of `fem`'s, the energy balanced to 0.5 % (measured
+/// on this run: wedge −0.03 %, −0.02 %, cone +0.05 %, +0.01 %; release CLI to the hand's
+/// edge: wedge 81° −0.15 %, −0.02 %, energy −0.01 %, cone 80° +0.04 %, +0.01 %, 0.00 %).
+#[test]
+fn the_pointed_hands_run_at_80_degrees() {
+    for geometry in ["planar", "axisymmetric"] {
+        let s = ScenarioSpec {
+            geometry: Some(geometry.into()),
+            ..spec(80.0)
+        }
+        .resolve()
+        .expect("valid scenario");
+        let nl = FemNlSolver::default()
+            .solve(&s, &mut NoProgress)
+            .expect("fem runs at 80°");
+        let td = FemTdSolver::with_span(0.25, 0.3)
+            .solve(&s, &mut NoProgress)
+            .unwrap_or_else(|e| panic!("fem-td runs at 80° ({geometry}): {e}"));
+        for key in ["force_coefficient", "cp_max"] {
+            let (a, b) = (value(&td, key), value(&nl, key));
+            eprintln!(
+                "80° {geometry}: {key}: fem-td {a:.6}, fem {b:.6}, {:+.3} %",
+                100.0 * (a / b - 1.0)
+            );
+            assert!(
+                rel(a, b) < 5e-3,
+                "80° {geometry}: {key}: fem-td {a}, fem {b}"
+            );
+        }
+        let e = value(&td, "energy_balance_rel");
+        assert!(e.abs() < 5e-3, "80° {geometry}: energy balance {e}");
+    }
 }
 
 /// A 30° planar coarse scenario with the given entry speed (None: the default 10 m platform),

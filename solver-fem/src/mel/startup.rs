@@ -72,18 +72,18 @@ pub(crate) fn half_width_ratio(beta: f64, surface: &[[f64; 2]]) -> f64 {
     s_root * beta.cos()
 }
 
-/// The deadrise range of fem-td: `fem`'s nonlinear range, from 15° (wedge) and 17.5° (cone)
-/// up to 75° and 70°. Measured on the coarse mesh: `fem` converges down to 12° and 15°, but
-/// fem-td's march inverts an element of the thin jet at the wedge's 12° and the cone's 15°
-/// in the first steps, while the wedge at 15° and the cone at 17.5° and 20° run to the
-/// hand's edge. Above 75° and 70° `fem` converges (its jet cut nearer the root there) but
-/// the march is not verified.
+/// The deadrise range of fem-td: `fem`'s nonlinear range from 15° (wedge) and 17.5° (cone)
+/// up, to 81° and 80°. Measured on the coarse mesh: `fem` converges down to 12° and 15°, but
+/// fem-td's march inverts an element of the thin jet at the wedge's 12° and the cone's 15° in
+/// the first steps, while the wedge at 15° and the cone at 17.5° and 20° run to the hand's
+/// edge. At the top (wedge 78°, 81°; cone 75°, 80°, coarse, constant speed, to the hand's
+/// edge) the force is within 0.17 % of `fem`'s, C_p,max within 0.04 %, energy 0.07 %.
 pub(crate) fn march_range_deg(geometry: splashlab_api::Geometry) -> Option<(f64, f64)> {
-    let (lowest, highest) = match geometry {
-        splashlab_api::Geometry::Planar => (15.0, 75.0),
-        splashlab_api::Geometry::Axisymmetric => (17.5, 70.0),
+    let lowest = match geometry {
+        splashlab_api::Geometry::Planar => 15.0,
+        splashlab_api::Geometry::Axisymmetric => 17.5,
     };
-    nonlinear_range_deg(geometry).map(|(lo, hi)| (lo.max(lowest), hi.min(highest)))
+    nonlinear_range_deg(geometry).map(|(lo, hi)| (lo.max(lowest), hi))
 }
 
 pub(crate) fn start_up(
