@@ -31,6 +31,13 @@ fn solve(beta: f64, resolution: &str, pool_m: Option<f64>) -> SplashReport {
         .expect("the nonlinear entry solves")
 }
 
+/// `fem` on the given geometry, β and resolution (default pool).
+fn solve_at(geometry: &str, beta: f64, resolution: &str) -> SplashReport {
+    FemNlSolver::new()
+        .solve(&scenario(geometry, beta, resolution, None), &mut NoProgress)
+        .unwrap_or_else(|e| panic!("{geometry} {beta}° {resolution}: {e}"))
+}
+
 /// (C_p,max, z_max/(Vt), F/(ρV³t)) of a report.
 fn coefficients(r: &SplashReport) -> [f64; 3] {
     let v = &r.diagnostics.values;
@@ -206,12 +213,10 @@ fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
         ("axisymmetric", 70.0),
         ("axisymmetric", 80.0),
     ] {
-        let solve_at = |resolution: &str| {
-            FemNlSolver::new()
-                .solve(&scenario(geometry, beta, resolution, None), &mut NoProgress)
-                .unwrap_or_else(|e| panic!("{geometry} {beta}° {resolution}: {e}"))
-        };
-        let (coarse, default) = (solve_at("coarse"), solve_at("default"));
+        let (coarse, default) = (
+            solve_at(geometry, beta, "coarse"),
+            solve_at(geometry, beta, "default"),
+        );
         assert_eq!(coarse.diagnostics.values["nonlinear"], 1.0);
         let (c, d) = (coefficients(&coarse), coefficients(&default));
         for k in [0, 2] {
@@ -241,12 +246,10 @@ fn the_keel_pressure_converges_with_the_mesh() {
         ("axisymmetric", 70.0),
         ("axisymmetric", 80.0),
     ] {
-        let solve_at = |resolution: &str| {
-            FemNlSolver::new()
-                .solve(&scenario(geometry, beta, resolution, None), &mut NoProgress)
-                .unwrap_or_else(|e| panic!("{geometry} {beta}° {resolution}: {e}"))
-        };
-        let (default, fine) = (solve_at("default"), solve_at("fine"));
+        let (default, fine) = (
+            solve_at(geometry, beta, "default"),
+            solve_at(geometry, beta, "fine"),
+        );
         let (d, f) = (coefficients(&default), coefficients(&fine));
         assert!(
             (d[1] + 1.0).abs() < 1e-9,
