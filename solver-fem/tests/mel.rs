@@ -514,7 +514,8 @@ fn gravity_barely_changes_the_crest_at_the_platforms_froude_number() {
 /// about V²/ζ, some seven times g: the lowering the issue expects at V²/(gL) ≈ 1 is not in
 /// the hand's entry (solver-fem/README.md §8.3). The test checks the force's sign and size
 /// and that the crest moves by less than 0.5 %: a sign error of g in the surface condition or
-/// the pressure, or g scaled wrong, fails it.
+/// the pressure, or g scaled wrong, fails it; and that the keel's pressure gains the
+/// hydrostatic ρ g ζ to 10 % (measured 1.06 ρgζ).
 #[test]
 fn gravity_at_froude_one_adds_force_not_crest_over_the_hands_entry() {
     let s = scenario_with(Some(1.0), true, "coarse");
@@ -542,6 +543,16 @@ fn gravity_at_froude_one_adds_force_not_crest_over_the_hands_entry() {
     assert!(
         rel(h_g, h_0) < 5e-3,
         "crest {h_g} with gravity, {h_0} without"
+    );
+    // The keel's pressure (the stagnation value, solver-fem/README.md §8.1) gains the
+    // hydrostatic ρ g ζ there, the dynamic part barely moving.
+    let zeta = with.history.last().map_or(0.0, |h| h.penetration_m);
+    let hydrostatic = 998.0 * 9.81 * zeta;
+    let gained = (with.body_pressure[0].p_pa - without.body_pressure[0].p_pa) / hydrostatic;
+    eprintln!("keel pressure gained {gained:.4} ρgζ");
+    assert!(
+        (gained - 1.0).abs() < 0.1,
+        "keel pressure gained {gained} ρgζ"
     );
 }
 

@@ -368,17 +368,34 @@ fn free_fall_report_is_complete() {
 /// and at 1.35 at 7e-4 (the jet there is too thin for the jet block); at 45° a cut at
 /// 1.4 |ST| moves the force by −0.55 %; at 75° the start with the cut at 1.25 |ST| or beyond
 /// folds; at 77.5° and 80° the cut at 1.2 diverges (the jet's relative speed vanishes before
-/// it, `jet_cut_factor`).
+/// it, `jet_cut_factor`). That the cut really moved is checked too: the reported profile's
+/// jet ends where the cut was asked, to 1 % (a solver that ignored the cut would pass the
+/// rest).
 #[test]
 fn the_cut_changes_little_from_thin_to_thick_jets() {
+    // The reported profile runs up the jet to the cut, whose corner J is its highest point:
+    // J's distance from the keel.
+    let jet_end = |r: &SplashReport| {
+        let zeta = r.diagnostics.values["penetration_end_m"];
+        r.free_surface
+            .iter()
+            .max_by(|a, b| a.z_m.total_cmp(&b.z_m))
+            .map_or(0.0, |p| p.r_m.hypot(p.z_m + zeta))
+    };
     for (beta, cut) in [(20.0, 1.15), (45.0, 1.3), (75.0, 1.15), (80.0, 1.05)] {
         let s = scenario("planar", beta, "default", None);
-        let near = coefficients(&FemNlSolver::new().solve(&s, &mut NoProgress).unwrap());
-        let far = coefficients(
-            &FemNlSolver::with_cut(cut)
-                .solve(&s, &mut NoProgress)
-                .unwrap_or_else(|e| panic!("{beta}° with the cut at {cut} |ST|: {e}")),
+        let near_r = FemNlSolver::new().solve(&s, &mut NoProgress).unwrap();
+        let far_r = FemNlSolver::with_cut(cut)
+            .solve(&s, &mut NoProgress)
+            .unwrap_or_else(|e| panic!("{beta}° with the cut at {cut} |ST|: {e}"));
+        // The cut did move, to where it was asked (the default is 1.1 |ST| above 75°).
+        let default_cut = if beta > 75.0 { 1.1 } else { 1.2 };
+        let moved = jet_end(&far_r) / jet_end(&near_r) / (cut / default_cut) - 1.0;
+        assert!(
+            moved.abs() < 0.01,
+            "{beta}°: the jet's end against the cut {moved:+.4}"
         );
+        let (near, far) = (coefficients(&near_r), coefficients(&far_r));
         for k in 0..3 {
             let d = far[k] / near[k] - 1.0;
             assert!(
