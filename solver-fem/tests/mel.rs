@@ -396,6 +396,12 @@ fn the_keel_corner_holds_force_and_pressure_at_75_degrees() {
         100.0 * (a / b - 1.0)
     );
     assert!(rel(a, b) < 0.01, "75°: C_p,max: fem-td {a}, fem {b}");
+    // At the start-up, the similarity solution's own rate of φ_T (measured −0.02 %).
+    let a0 = value(&td, "cp_max_start");
+    assert!(
+        rel(a0, b) < 5e-3,
+        "75°: C_p,max at the start: fem-td {a0}, fem {b}"
+    );
     assert_eq!(
         td.body_pressure[0].r_m, 0.0,
         "the keel leads the wall pressure"

@@ -126,7 +126,8 @@ pub(crate) struct Evaluation {
     pub(crate) normal: Vec<[f64; 2]>,
     /// Each marker's line direction m of (M1).
     pub(crate) lines: Vec<[f64; 2]>,
-    /// φ at the keel (the mesh node nearest (0, −ζ)), for the keel's stagnation pressure.
+    /// φ at the keel (the bottom node of its rounding arc, on the axis), for the keel's
+    /// stagnation pressure.
     pub(crate) phi_keel: f64,
 }
 
