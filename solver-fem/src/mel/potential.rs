@@ -576,7 +576,7 @@ pub(crate) fn wall_loads(
     // node: measured at 45° (coarse, end of the run) it swings from −5.4 % (on the rounding
     // arc) to +2.6 % (at 2.9e-4 ζ) about `fem`'s wall pressure and settles within 0.2 % of it
     // beyond 1e-3 ζ. The keel itself is the report's stagnation value (report.rs (R1)).
-    let r0 = 1.5e-3 * body.zeta;
+    let keel_region = 1.5e-3 * body.zeta;
     for edge in s.mesh.edges(BoundaryKind::Body) {
         let coords = s.mesh.edge_coords(edge);
         let at = |q: f64| {
@@ -611,7 +611,7 @@ pub(crate) fn wall_loads(
         }
         for k in 0..=4 {
             let (x, _, _, p0, p1) = at(-1.0 + 0.5 * k as f64);
-            if x[0].hypot(x[1] + body.zeta) > r0 {
+            if x[0].hypot(x[1] + body.zeta) > keel_region {
                 samples.push(WallSample {
                     x,
                     p0,
