@@ -11,7 +11,7 @@
 //!   [`FemSolver`] (solver name `fem-gwm`).
 //! - `nonlinear` — the fully nonlinear self-similar entry (the free surface's shape
 //!   iterated), public as [`FemNlSolver`] (solver name `fem`, splashlab's default; planar
-//!   12°–81° and cone 15°–80°, the Generalized Wagner solution elsewhere).
+//!   10°–81° and cone 15°–80°, the Generalized Wagner solution elsewhere).
 //! - `motion` — the quasi-similar body motion shared by the self-similar models.
 //! - [`bench`] — the unit-square Laplace benchmark (`splashlab bench`).
 //!

@@ -608,24 +608,20 @@ fn refining_the_mesh_changes_the_peak_force_by_under_1_percent() {
     assert!(rel(h_1, h_0) <= 0.02, "crest {h_1} against {h_0}");
 }
 
-/// Where the 20° error comes from: the start-up state itself, before the march has done
-/// anything, and it shrinks as the mesh is refined. On the start-up state, F/(ρV³t) and
-/// C_p,max against fem's similarity values at the same resolution (measured): coarse +2.06 %
-/// and +3.23 %, default +1.27 % and +2.22 % (fine, from the same start-up: +0.83 %, +1.32 %),
-/// while fem's own F moves by 0.35 % over the three meshes. The jet cut's data is not the cause
-/// (replacing them by the self-similar φ_t changes F by 0.002 %); the surface's Dirichlet data
-/// of φ_t, −½|∇φ|² with the discrete surface velocity at the spray root's tight turn, is: with
-/// the self-similar φ_t = (V/t)(φ − x·∇φ) there instead, the start-up F is within 0.1 % at
-/// every mesh. Φ at the markers from the dynamic condition along their own chain removes the
-/// start-up error (+0.08 %), but the march drifts back to +2.9 % within ζ ×1.8: the error is
-/// the march's discrete surface velocity at the turn, which the start-up shares. The runs end
-/// shortly after the start-up (ζ ×1.04).
+/// The start-up state, before the march has done anything, carries `fem`'s similarity flow
+/// on the march's own mesh: at 20° (coarse and default) and the cone at 30° (coarse) its
+/// F/(ρV³t) and C_p,max agree with fem's similarity values to 0.5 % and 1 %. This failed
+/// before the meshes were graded toward the spray root (20°: +2.06 % and +3.23 % coarse,
+/// +1.27 % and +2.22 % default): the surface's Dirichlet data of φ_t, −½|∇φ|² with the
+/// discrete surface velocity at the root's tight turn, was under-resolved, and the march
+/// kept the error (F +2.3 %, C_p,max +5.0 % at the hand's edge, coarse). The runs end shortly
+/// after the start-up (ζ ×1.04).
 #[test]
-fn the_20_degree_start_up_error_shrinks_with_the_mesh() {
-    let start_error = |res: &str| {
+fn the_start_up_carries_the_similarity_flow() {
+    let start_error = |geometry: &str, beta: f64, res: &str| {
         let s = ScenarioSpec {
-            geometry: Some("planar".into()),
-            deadrise_deg: Some(20.0),
+            geometry: Some(geometry.into()),
+            deadrise_deg: Some(beta),
             motion: Some("constant-velocity".into()),
             gravity: Some(OnOff(false)),
             resolution: Some(res.into()),
@@ -636,15 +632,25 @@ fn the_20_degree_start_up_error_shrinks_with_the_mesh() {
         let r = FemTdSolver::with_span(0.25, 0.26)
             .solve(&s, &mut NoProgress)
             .expect("fem-td runs");
-        let e =
-            value(&r, "force_coefficient_start") / value(&r, "force_coefficient_similarity") - 1.0;
-        eprintln!("20°, {res}: start-up F/(ρV³t) {:+.3} %", 100.0 * e);
-        e
+        let f = value(&r, "force_coefficient_start") / value(&r, "force_coefficient_similarity");
+        let cp = value(&r, "cp_max_start") / value(&r, "cp_max_similarity");
+        eprintln!(
+            "{geometry} {beta}°, {res}: start-up F/(ρV³t) {:+.3} %, C_p,max {:+.3} %",
+            100.0 * (f - 1.0),
+            100.0 * (cp - 1.0)
+        );
+        (f - 1.0, cp - 1.0)
     };
-    let (coarse, default) = (start_error("coarse"), start_error("default"));
-    assert!(coarse > 0.015 && coarse < 0.03, "coarse {coarse}");
-    assert!(
-        default > 0.0 && default < 0.75 * coarse,
-        "default {default}"
-    );
+    for (geometry, beta, res) in [
+        ("planar", 20.0, "coarse"),
+        ("planar", 20.0, "default"),
+        ("axisymmetric", 30.0, "coarse"),
+    ] {
+        let (f, cp) = start_error(geometry, beta, res);
+        assert!(f.abs() < 5e-3, "{geometry} {beta}° {res}: force {f:+.4}");
+        assert!(
+            cp.abs() < 1e-2,
+            "{geometry} {beta}° {res}: C_p,max {cp:+.4}"
+        );
+    }
 }

@@ -1,4 +1,4 @@
-//! The fully nonlinear self-similar solver `fem` (planar 12°–81°, cone 15°–80°). Constant
+//! The fully nonlinear self-similar solver `fem` (planar 10°–81°, cone 15°–80°). Constant
 //! velocity, gravity off: the flow is self-similar, so one solve per β gives every
 //! coefficient. A nonlinear solve takes 2–15 s in a debug test build on a shared 2-core
 //! machine (30°: ~60 surface iterations; 20°: ~200).
@@ -54,14 +54,15 @@ fn coefficients(r: &SplashReport) -> [f64; 3] {
 /// J. Fluid Mech. 934 A26, Table 1, at 10°–40°; the force F/(ρV³t) as recalled from Zhao &
 /// Faltinsen, within 2 % of Wen et al. 2022's fit at 20° and 30°): the peak pressure
 /// coefficient, its height above the undisturbed level and the force. Measured at default
-/// resolution (2 cores): 30° −0.42 %, +0.38 %, −0.79 %; 20° −0.57 %, −0.85 %, −0.92 %; 40°
-/// C_p,max −0.35 %, z_max +1.6 % (the two published solutions differ by 2.8 % there: the
-/// peak is flat as it moves down to the keel, so its height is ill-conditioned, 3 % bound).
-/// The Generalized Wagner `fem-gwm` has −0.7 %, +21 %, +2.3 % at 30° and +0.3 %, +5.5 %,
-/// −0.9 % at 20°. Energy: the work equals the kinetic energy plus what left through the cut
-/// (E1), to 0.5 % at 30° and 40° (measured +0.11 %, −0.02 %) and 1 % at 20° (+0.53 %).
-/// Every iterate converged to the weak free-surface residual ε = 1e-4 and the flow is the
-/// nonlinear one (not the fallback).
+/// resolution (2 cores): 10° −0.12 %, −0.10 %, −0.41 % (the default mesh's first element at
+/// the keel folds, the fine mesh solves it); 20° −0.14 %, −0.05 %, −0.44 %; 30° −0.40 %,
+/// +0.49 %, −0.75 %; 40° C_p,max −0.34 %, z_max +1.3 % (the two published solutions differ by
+/// 2.8 % there: the peak is flat as it moves down to the keel, so its height is
+/// ill-conditioned, 3 % bound). The Generalized Wagner `fem-gwm` has −0.7 %, +21 %, +2.3 % at
+/// 30°, +0.3 %, +5.5 %, −0.9 % at 20° and a force −2.96 % off at 10°. Energy: the work equals
+/// the kinetic energy plus what left through the cut (E1), to 0.5 % (measured +0.11 %,
+/// +0.01 %, −0.03 %, −0.04 %). Every iterate converged to the weak free-surface residual
+/// ε = 1e-4 and the flow is the nonlinear one (not the fallback).
 #[test]
 fn planar_wedge_matches_the_published_similarity_solution() {
     for (beta, published, tol, energy_tol) in [
@@ -75,7 +76,13 @@ fn planar_wedge_matches_the_published_similarity_solution() {
             20.0,
             [Some(17.774), Some(0.5087), Some(42.485)],
             [0.01; 3],
-            1e-2,
+            5e-3,
+        ),
+        (
+            10.0,
+            [Some(77.847), Some(0.5556), Some(213.98)],
+            [0.01; 3],
+            5e-3,
         ),
         (
             40.0,
@@ -131,19 +138,20 @@ fn mesh_pool_and_cut_change_little() {
 }
 
 /// Across its range the iteration converges to ε = 1e-4 (measured at default resolution:
-/// planar 15° in 148 on the fine mesh after the default one stalls (300 steps without halving the residual), 25° 145, 35° 50, 45° 27, 55° 27 after the continuation from
-/// 45° and 50°, 60° 25, 70° 25, 75° 26, 78° 17, 81° 19 (the last two with the jet cut at
-/// 1.1 |ST|); cone 17.5° 55, 20° 90, 30° 52, 45° 37, 65° 29, 70° 29, 75° 21, 80° 21), and the
-/// energy balances, work = kinetic + jet, to 1 % from 20° (measured: planar 25° +0.22 %, 35°
-/// 0.00 %, 45° −0.04 %, 55°–70° −0.03 %, 75° −0.02 %, 78° −0.01 %, 81° −0.01 %; cone 20°
-/// +0.72 %, 30° +0.23 %, 45° +0.01 %, 65° −0.03 %, 70° −0.02 %, 75° −0.01 %, 80° −0.00 %). Below 20° the jet at the cut is too thin
-/// for the jet block's resolution of its flux: the balance is off by +0.75 % (planar 15°),
-/// +4.1 % (planar 12°), +2.4 % (cone 17.5°), +4.1 % (cone 15°): 5 % there (measured since
-/// the Anderson restart: planar 12° in 90 steps, cone 15° in 36).
-/// From 45° the peak pressure is at the keel (z_max/(Vt) = −1).
+/// planar 10° in 37 on the fine mesh after the default one folds its first keel element,
+/// 12° 35, 15° 35, 25° 22, 35° 18, 45° 27, 55° 23 on the fine mesh, 60° 25, 70° 25, 75° 26,
+/// 78° 17, 81° 19 (the last two with the jet cut at 1.1 |ST|); cone 15° 37, 17.5° 43, 20°
+/// 34, 30° 17, 45° 37, 65° 29, 70° 29, 75° 21, 80° 21), and the energy balances, work =
+/// kinetic + jet, to 0.5 % everywhere (measured: planar 10° +0.11 %, 12° +0.14 %, 15°
+/// +0.08 %, 25° −0.02 %, 35° −0.04 %, 45° −0.04 %, 55°–70° −0.02 to −0.04 %, 75°–81°
+/// −0.01 %; cone 15° +0.17 %, 17.5° +0.10 %, 20° +0.05 %, 30° −0.04 %, 45° +0.01 %, 65°–80°
+/// −0.03 to 0.00 %). Before the meshes were graded toward the spray root where the jet is
+/// thin, the balance was off by +4.1 % (planar 12°), +0.75 % (15°), +4.1 % (cone 15°),
+/// +2.4 % (cone 17.5°). From 45° the peak pressure is at the keel (z_max/(Vt) = −1).
 #[test]
 fn converges_across_its_range_with_the_energy_balanced() {
     for (geometry, beta) in [
+        ("planar", 10.0),
         ("planar", 12.0),
         ("planar", 15.0),
         ("planar", 25.0),
@@ -172,11 +180,7 @@ fn converges_across_its_range_with_the_energy_balanced() {
         assert_eq!(v["nonlinear"], 1.0, "{geometry} {beta}°");
         assert!(r.diagnostics.residual.unwrap() < 1e-4, "{geometry} {beta}°");
         let e = v["energy_balance"];
-        let energy_tol = if beta < 20.0 { 5e-2 } else { 1e-2 };
-        assert!(
-            e.abs() < energy_tol,
-            "{geometry} {beta}°: energy balance {e:+.4}"
-        );
+        assert!(e.abs() < 5e-3, "{geometry} {beta}°: energy balance {e:+.4}");
         // The Generalized Wagner thin-jet warning is not this model's.
         assert!(
             !r.diagnostics
@@ -197,15 +201,15 @@ fn converges_across_its_range_with_the_energy_balanced() {
 }
 
 /// The ends of the range on the coarse mesh (the TUI's and the fast sweeps' resolution):
-/// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 12°
-/// +0.02 %, +0.01 % (the coarse mesh stalls and the default one solves it); 75° +0.01 %,
-/// +0.05 %; 81° +0.00 %, +0.03 %; cone 15° −0.01 %, −0.03 % (likewise); 65° +0.00 %,
-/// −0.01 %; the cone at 70° and 80° stalls on the coarse mesh and is the default mesh's
-/// solution).
+/// converged, and within 1 % of the default mesh's C_p,max and force (measured: planar 10°
+/// +0.09 %, +0.07 % (the coarse mesh folds, the default one solves it); 75° +0.01 %,
+/// +0.05 %; 81° +0.00 %, +0.03 %; cone 15° −0.01 %, −0.03 % (the coarse mesh stalls);
+/// 65° +0.00 %, −0.01 %; the cone at 70° and 80° stalls on the coarse mesh and is the
+/// default mesh's solution).
 #[test]
 fn the_ends_of_the_range_converge_on_the_coarse_mesh() {
     for (geometry, beta) in [
-        ("planar", 12.0),
+        ("planar", 10.0),
         ("planar", 75.0),
         ("planar", 81.0),
         ("axisymmetric", 15.0),
@@ -424,29 +428,29 @@ fn the_memo_changes_no_result() {
     assert_eq!(larger, solve_with(FemNlSolver::new().uncached(), Some(8.0)));
 }
 
-/// Where the scenario's mesh stalls (the wedge at 15° on the default mesh: its residual does
-/// not halve over 300 steps), the solution comes from the next finer mesh, says so and
-/// marks it (`mesh_refined` = 1); it is the fine mesh's solution (measured: C_p,max, z_max
-/// and force −0.002 %, −0.04 %, −0.007 % from the fine-resolution run, which starts from
-/// the fine Generalized Wagner solution instead of the default one).
+/// Where the scenario's mesh does not converge (the wedge at 13° on the coarse mesh), the
+/// solution comes from the next finer mesh, says so and marks it (`mesh_refined` = 1); it is
+/// that mesh's solution (measured: C_p,max and force −0.008 % and −0.011 % from the
+/// default-resolution run, which starts from the default Generalized Wagner solution instead
+/// of the coarse one).
 #[test]
 fn a_stalled_mesh_is_refined_and_says_so() {
-    let default = solve(15.0, "default", None);
-    let v = &default.diagnostics.values;
+    let coarse = solve(13.0, "coarse", None);
+    let v = &coarse.diagnostics.values;
     assert_eq!(v["nonlinear"], 1.0);
     assert_eq!(v["mesh_refined"], 1.0);
     assert!(
-        default
+        coarse
             .diagnostics
             .warnings
             .iter()
-            .any(|w| w.contains("default mesh") && w.contains("finer")),
+            .any(|w| w.contains("coarse mesh") && w.contains("finer")),
         "{:?}",
-        default.diagnostics.warnings
+        coarse.diagnostics.warnings
     );
-    let fine = solve(15.0, "fine", None);
-    assert_eq!(fine.diagnostics.values["mesh_refined"], 0.0);
-    let (d, f) = (coefficients(&default), coefficients(&fine));
+    let default = solve(13.0, "default", None);
+    assert_eq!(default.diagnostics.values["mesh_refined"], 0.0);
+    let (d, f) = (coefficients(&coarse), coefficients(&default));
     for k in 0..3 {
         let dev = d[k] / f[k] - 1.0;
         assert!(dev.abs() < 2e-3, "quantity {k}: refined vs fine {dev:+.5}");

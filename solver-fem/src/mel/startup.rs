@@ -107,7 +107,8 @@ pub(crate) fn start_up(
     let (setup, _) = similarity_problem(scenario, DEFAULT_EPSILON, 40);
     let gwm = wetting_iteration(NAME, &setup, progress)?;
     // The meshes of `fem` at this resolution.
-    let (density, jet_density) = densities(density_factor(scenario.resolution()));
+    let (density, jet_density) =
+        densities(density_factor(scenario.resolution()), geometry, beta_deg);
     let pool = scenario.pool();
     let beta = scenario.deadrise().radians();
     let c_end = scenario.wall_length_m() * beta.cos();

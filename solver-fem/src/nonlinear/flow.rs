@@ -240,8 +240,11 @@ fn surface_state(b: &super::blocks::Blocks) -> Vec<f64> {
         .collect()
 }
 
-/// Steps over which a converging residual halves at least (else: a stall).
-const STALL_WINDOW: usize = 300;
+/// Steps over which a converging residual halves at least (else: a stall). Every run of the
+/// range converges within 86 steps at every resolution (the cone at 17.5° on the fine mesh;
+/// 27 on average), so a stall is given up after 120 (was 300, before the meshes graded
+/// toward the spray root: a rescue on the next finer mesh then cost 300 wasted steps).
+const STALL_WINDOW: usize = 120;
 /// Depth of the Anderson acceleration (past steps kept).
 const ANDERSON_DEPTH: usize = 5;
 /// The Anderson history is dropped when the residual grows past this multiple of its best
@@ -458,7 +461,7 @@ pub(crate) fn iterate(
             return Err(IterationError::Cancelled);
         }
         // A stall: the residual has not halved over the last STALL_WINDOW steps (the
-        // converging runs halve it within ~100; the stalled ones sit at 1e-3–1e-2 for
+        // converging runs halve it within a few tens; the stalled ones sit at 1e-3–1e-2 for
         // hundreds of steps), so the caller can try another mesh or start sooner.
         history.push(residual);
         if residual > ANDERSON_RESTART * best_since_restart {

@@ -135,6 +135,10 @@ pub(crate) struct KeelDensity {
     /// Shared rings and rings per ray beyond ρ_a.
     pub(crate) m_in: usize,
     pub(crate) m_out: usize,
+    /// The first ring step beyond ρ_a over the uniform one, (r_cut − ρ_a)/m_out: above 1
+    /// the rings shrink geometrically toward the spray root, where the rays along the wall
+    /// end (see [`super::densities`]).
+    pub(crate) root_grading: f64,
 }
 
 /// The near-wall columns, following the jet: the cut columns span the jet's angular width
@@ -196,7 +200,7 @@ pub(crate) fn keel_grid(
     let rho_a = 0.6 * r_s;
     let q = (rho_a / r0).powf(1.0 / d.m_in as f64);
     let inner: Vec<f64> = (0..=d.m_in).map(|k| r0 * q.powi(k as i32)).collect();
-    let first_step = (r_cut - rho_a) / d.m_out as f64;
+    let first_step = d.root_grading * (r_cut - rho_a) / d.m_out as f64;
     KeelGrid {
         theta,
         surface_end,

@@ -295,23 +295,25 @@ pub(crate) fn as_similarity_flow(
 
 const NAME: &str = "fem";
 const DESCRIPTION: &str = "Q8 finite elements: fully nonlinear self-similar entry (free-surface \
-shape iterated to ε = 1e-4, jet cut where thin; wedge 12°–81°, cone 15°–80°), quasi-similar \
+shape iterated to ε = 1e-4, jet cut where thin; wedge 10°–81°, cone 15°–80°), quasi-similar \
 body motion; outside that range the Generalized Wagner solution of fem-gwm";
 
 /// The deadrise range, in degrees, where the nonlinear iteration converges to ε at every
-/// resolution (wedge 12°–81°, cone 15°–80°; the tests sweep them; 12°–15° and 15°–17.5°
-/// converge since the Anderson restart and the AMD ordering, with energy balances of 1–4.7 %
-/// from the jet's flux through the cut; above 75° and 70° with the jet cut nearer the root,
-/// [`jet_cut_factor`]). Below, the jet is too thin for the jet block at these densities: the
-/// wedge at 10° converges on the default and fine meshes only, the cone at 12.5° fails on
-/// the coarse one, at 5°–7.5° the first grid folds at the keel. Above, the cone at 81° fails
-/// on the coarse mesh (the default one converges through the fine one). Some angles inside
-/// need the continuation in β (the wedge at 55°, whose Generalized Wagner start folds in the
-/// first steps) or the next finer mesh (the cone at 70° and 80° on the coarse one). Outside,
-/// the Generalized Wagner solution is reported, with a warning.
+/// resolution (wedge 10°–81°, cone 15°–80°; the tests sweep them; since the meshes grade
+/// toward the spray root where the jet is thin ([`densities`]) the energy balances to
+/// 0.17 % at default resolution everywhere; above 75° and 70° with the jet cut nearer the
+/// root, [`jet_cut_factor`]). Below, the jet is too thin for the jet block at these
+/// densities: the wedge at 8°–8.5° and the cone at 12.5°–14° fail on the coarse mesh (the
+/// wedge at 9° converges on every mesh, with the finer mesh's rescue on the coarse and the
+/// default ones), at 7.5° the first grid folds at the keel. Above, the cone at 81° fails on
+/// the coarse mesh (the default one converges through the fine one). Some angles inside need
+/// the next finer mesh (the wedge at 10° on the coarse and default meshes, whose first keel
+/// element folds, 13° on the coarse one, 55° on the default one, the cone at 15°–16°, 70°
+/// and 80° on the coarse one) or the continuation in β. Outside, the Generalized Wagner
+/// solution is reported, with a warning.
 pub fn nonlinear_range_deg(geometry: Geometry) -> Option<(f64, f64)> {
     match geometry {
-        Geometry::Planar => Some((12.0, 81.0)),
+        Geometry::Planar => Some((10.0, 81.0)),
         Geometry::Axisymmetric => Some((15.0, 80.0)),
     }
 }
@@ -432,9 +434,38 @@ fn finer(resolution: Resolution) -> Option<f64> {
     }
 }
 
-/// Mesh densities for a density factor `f`.
-pub(crate) fn densities(f: f64) -> (KeelDensity, blocks::JetDensity) {
+/// Mesh densities for a density factor `f` at deadrise `beta_deg`. Where the jet is thin
+/// (below 45°, fully below 35°: [`thin_jet_weight`]) the rays along the wall end in rings
+/// [`ROOT_GRADING`] times stronger graded toward the spray root, and the jet block has
+/// [`JET_ALONG`] times the elements along the wall (the cone from 22.5° on, ramped in from
+/// 17.5°). Measured over the range at every resolution (release CLI, 2 cores, constant
+/// speed, no gravity), against the uniform rings and 24 elements along the jet:
+/// - the energy balance (work against kinetic energy plus the jet's flux) within 0.17 % at
+///   default resolution everywhere (was +4.1 % at the wedge's 12°, +0.53 % at 20°, +4.07 %
+///   at the cone's 15°, +0.76 % at 20°), 0.69 % at worst on the coarse mesh (wedge 11°);
+/// - default → fine within 0.14 % on C_p,max and force everywhere (was up to 0.36 %);
+/// - C_p,max and force 0.4–0.6 % higher at 12°–22.5°, toward the published values (20°:
+///   −0.14 % and −0.43 % against Zhao & Faltinsen, was −0.57 % and −0.92 %);
+/// - the surface iterations down from 50 to 27 on average (default mesh: 20° 75 → 31, 30°
+///   37 → 21, the cone at 30° 89 → 17), the whole sweep 182 s → 104 s of wall time with
+///   the wedge's 10° and 11° added;
+/// - the wedge converges from 10° (was 12°), the cone still from 15°.
+///
+/// Above 45° the meshes are unchanged: there the jet is not thin and the peak is at the
+/// keel, and both refinements made the wedge at 50° and 75° stall on the default mesh (and
+/// 75° diverge on the fine one) for no gain. The jet block's refinement alone makes the cone
+/// at 15°–16° fail on the coarse mesh, hence its later ramp.
+pub(crate) fn densities(
+    f: f64,
+    geometry: Geometry,
+    beta_deg: f64,
+) -> (KeelDensity, blocks::JetDensity) {
     let n = |k: f64| ((k * f).round() as usize).max(2);
+    let w = thin_jet_weight(beta_deg);
+    let w_along = w * match geometry {
+        Geometry::Planar => 1.0,
+        Geometry::Axisymmetric => ((beta_deg - 17.5) / 5.0).clamp(0.0, 1.0),
+    };
     (
         KeelDensity {
             n_cut: n(4.0),
@@ -443,12 +474,26 @@ pub(crate) fn densities(f: f64) -> (KeelDensity, blocks::JetDensity) {
             n_far: n(10.0),
             m_in: n(16.0),
             m_out: n(40.0),
+            root_grading: 1.0 + (ROOT_GRADING - 1.0) * w,
         },
         blocks::JetDensity {
             n_across: n(4.0),
-            n_along: n(24.0),
+            n_along: n(24.0 * (1.0 + (JET_ALONG - 1.0) * w_along)),
         },
     )
+}
+
+/// The first ring step beyond 0.6 |ST| over the uniform one where the jet is thin (the
+/// rings then shrink toward the spray root: on the default mesh the last is about 6 times
+/// finer than with uniform rings). 2 left the wedge's 12° at +0.53 % energy, 3 changes
+/// nothing more (+0.16 %).
+const ROOT_GRADING: f64 = 2.5;
+/// Elements along the jet block where the jet is thin, over the default 24 (× resolution).
+const JET_ALONG: f64 = 2.0;
+
+/// 1 where the jet is thin (β ≤ 35°), 0 from 45°, linear between.
+fn thin_jet_weight(beta_deg: f64) -> f64 {
+    ((45.0 - beta_deg) / 10.0).clamp(0.0, 1.0)
 }
 
 impl splashlab_api::Solver for FemNlSolver {
@@ -461,8 +506,8 @@ impl splashlab_api::Solver for FemNlSolver {
     }
 
     fn capabilities(&self) -> Capabilities {
-        // 0.45–1.4 s of CPU per angle on the release build (the free-surface iteration; 15°,
-        // the slowest, 8.5 s), and the memo makes repeats free: an interactive solver, so the
+        // 0.3–0.9 s per angle on the release build (the free-surface iteration; 10°, rescued
+        // by the fine mesh, 3.9 s), and the memo makes repeats free: an interactive solver, so the
         // TUI's full run solves the study's angles with it (a batch one gets the shown
         // scenario alone).
         Capabilities::all().with_cost(Cost::Interactive)
@@ -599,7 +644,7 @@ impl FemNlSolver {
         let c_end = scenario.wall_length_m() * scenario.deadrise().radians().cos();
         let setup_for = |gwm: &GwmSolution, f: f64| {
             let b_deg = gwm.tan_beta.atan().to_degrees();
-            let (density, jet_density) = densities(f);
+            let (density, jet_density) = densities(f, scenario.geometry(), b_deg);
             let r_s = gwm.xi_c.hypot(gwm.eta_c + 1.0);
             let r_far = pool.half_width_m.min(pool.depth_m) / c_end * gwm.xi_c;
             NonlinearSetup {
