@@ -5,22 +5,20 @@
 //! F/(ρV³t) where step 1 puts them, and the work done on the water must reappear as the
 //! water's kinetic energy plus what left through the jet cut.
 //!
-//! Reached (planar wedge, coarse; fem-td against fem on the same scenario), measured on
-//! 2 shared cores:
-//! - 30°, the default run from ζ = 0.25 ζ_end to the hand's edge (ζ grows fourfold, 293 RK4
-//!   steps, about 18 s): c/(Vt) −0.04 %, F/(ρV³t) +0.35 %, C_p,max +0.76 %, energy balance
-//!   +0.46 %;
-//! - 45°, ζ from 0.25 ζ_end until c = 0.45 L cos β (84 steps, about 6 s): c/(Vt) −0.04 %,
-//!   F/(ρV³t) −0.18 %, C_p,max −0.17 % (the keel's stagnation pressure), energy −0.05 %.
+//! Reached (coarse; fem-td against fem on the same scenario), measured on 2 shared cores:
+//! - wedge 30°, the default run from ζ = 0.25 ζ_end to the hand's edge (ζ grows fourfold,
+//!   439 RK4 steps, about 17 s): c/(Vt) −0.10 %, F/(ρV³t) −0.11 %, C_p,max −0.06 %, energy
+//!   balance −0.07 %;
+//! - wedge 45°, ζ from 0.25 ζ_end until c = 0.45 L cos β (83 steps, about 6 s): c/(Vt)
+//!   −0.04 %, F/(ρV³t) −0.18 %, C_p,max −0.17 % (the keel's stagnation pressure), energy
+//!   −0.05 %;
+//! - wedge 20° and cone 30° to the hand's edge: −0.13 %, −0.21 %, +0.18 %, energy +0.70 %;
+//!   −0.02 %, +0.35 %, +0.39 %, −0.17 %.
 //!
-//! The asserts use 1 % for all four (C_p,max at 30° sits at the spray root, where the
-//! surface turns, and drifts most). Not reached: at
-//! 20° the same coarse run is off by +2.7 % (F), +5.7 % (C_p,max), +4.9 % (energy), already
-//! +2.0 % and +3.3 % on the start-up state, so 20° is not tested against fem here; a test
-//! checks where that error comes from instead (the start-up's surface data at the spray
-//! root, converging with the mesh). The cone (30°, ζ ×1.8: F +1.4 %, C_p,max +1.9 %) starts
-//! within 0.1 % and 0.5 %, its error grows during the march; not tested either
-//! (solver-fem/README.md §8.3).
+//! The asserts use 1 % for c, F and C_p,max and 0.5 % for the energy (1 % at 20°). Before the
+//! meshes were graded toward the spray root (where the jet is thin) 20° was off by +2.3 % (F),
+//! +5.0 % (C_p,max), +4.0 % (energy) and the cone at 30° by +1.5 %, +2.0 %, +1.2 %, an error
+//! already in the start-up state's surface data at the spray root (solver-fem/README.md §8.3).
 
 use std::sync::OnceLock;
 
@@ -125,11 +123,13 @@ fn stays_self_similar(beta: f64) {
     assert!(rel(p_max / (0.5 * rho * v * v), a) < 1e-9);
 }
 
-/// Work = the water's kinetic energy + what left through the cut and the moving boundary.
+/// Work = the water's kinetic energy + what left through the cut and the moving boundary, to
+/// 0.5 % (measured −0.07 % at 30°, −0.05 % at 45°; +0.46 % and −0.06 % before the meshes were
+/// graded toward the spray root).
 fn keeps_the_energy(beta: f64) {
     let (td, _) = run(beta);
     let balance = value(td, "energy_balance_rel");
-    assert!(balance.abs() < 0.01, "{beta}°: energy balance {balance}");
+    assert!(balance.abs() < 5e-3, "{beta}°: energy balance {balance}");
     // Both sinks are really there: a good part of the work leaves through the jets.
     let (work, kinetic, jet) = (
         value(td, "work_j"),
@@ -158,6 +158,43 @@ fn wedge_30_stays_self_similar_to_the_hands_edge() {
 #[test]
 fn wedge_45_stays_self_similar() {
     stays_self_similar(45.0);
+}
+
+/// Where the jet is thin, to the hand's edge (coarse, constant speed): the wedge at 20° and
+/// the cone at 30° against `fem` on the same mesh, c/(Vt), F/(ρV³t) and C_p,max within 1 %,
+/// energy within 1 % and 0.5 %. Measured: 20° −0.13 %, −0.21 %, +0.18 %, energy +0.70 %;
+/// cone 30° −0.02 %, +0.35 %, +0.39 %, −0.17 %. Before the meshes were graded toward the spray
+/// root both missed: 20° F +2.3 %, C_p,max +5.0 %, energy +4.0 %; cone 30° +1.5 %, +2.0 %,
+/// +1.2 %.
+#[test]
+fn thin_jets_stay_self_similar_to_the_hands_edge() {
+    for (geometry, beta, energy_tol) in [("planar", 20.0, 1e-2), ("axisymmetric", 30.0, 5e-3)] {
+        let s = ScenarioSpec {
+            geometry: Some(geometry.into()),
+            ..spec(beta)
+        }
+        .resolve()
+        .expect("valid scenario");
+        let td = FemTdSolver::new()
+            .solve(&s, &mut NoProgress)
+            .expect("fem-td runs");
+        let nl = FemNlSolver::default()
+            .solve(&s, &mut NoProgress)
+            .expect("fem runs");
+        for key in ["c_over_penetration", "force_coefficient", "cp_max"] {
+            let (a, b) = (value(&td, key), value(&nl, key));
+            eprintln!("{geometry} {beta}°: {key} {:+.3} %", 100.0 * (a / b - 1.0));
+            assert!(
+                rel(a, b) < 0.01,
+                "{geometry} {beta}°: {key}: fem-td {a}, fem {b}"
+            );
+        }
+        let balance = value(&td, "energy_balance_rel");
+        assert!(
+            balance.abs() < energy_tol,
+            "{geometry} {beta}°: energy balance {balance}"
+        );
+    }
 }
 
 #[test]
@@ -562,8 +599,8 @@ fn gravity_at_froude_one_adds_force_not_crest_over_the_hands_entry() {
     );
 }
 
-/// Courant number 1 → 0.5 (30°, coarse, ζ ×1.8). Measured: crest −0.27 %, peak force
-/// −0.27 %.
+/// Courant number 1 → 0.5 (30°, coarse, ζ ×1.8). Measured: crest +0.33 %, peak force
+/// −0.07 %.
 #[test]
 fn halving_the_step_changes_crest_and_peak_force_by_under_1_percent() {
     let half = FemTdSolver::with_span(SPAN.0, SPAN.1)
@@ -581,13 +618,12 @@ fn halving_the_step_changes_crest_and_peak_force_by_under_1_percent() {
     assert!(rel(f_1, f_0) <= 0.01, "peak force {f_1} against {f_0}");
 }
 
-/// Coarse → default mesh (30°, ζ ×1.2, the shortest span that still marches; about 20 s).
-/// Measured: peak force −0.35 %, crest −1.66 % (the start-up crest/ζ alone differs by
-/// +0.87 %, the rest comes during the run). The crest misses the 1 % target: it is the
-/// spray root's height, interpolated through the markers at the turn, where the coarse
-/// markers are sparse. The crest is therefore asserted at 2 %, not 1 %.
+/// Coarse → default mesh (30°, ζ ×1.2, the shortest span that still marches; about 20 s):
+/// crest and peak force within 1 %. Measured: peak force −0.02 %, crest +0.44 % (the
+/// start-up crest/ζ alone −0.04 %). Before the meshes were graded toward the spray root the
+/// crest, the spray root's height at the turn, moved by −1.66 % (peak force −0.35 %).
 #[test]
-fn refining_the_mesh_changes_the_peak_force_by_under_1_percent() {
+fn refining_the_mesh_changes_crest_and_peak_force_by_under_1_percent() {
     let span = (0.25, 0.3);
     let run = |res: &str| {
         FemTdSolver::with_span(span.0, span.1)
@@ -605,7 +641,7 @@ fn refining_the_mesh_changes_the_peak_force_by_under_1_percent() {
         100.0 * (start(&default) / start(&coarse) - 1.0)
     );
     assert!(rel(f_1, f_0) <= 0.01, "peak force {f_1} against {f_0}");
-    assert!(rel(h_1, h_0) <= 0.02, "crest {h_1} against {h_0}");
+    assert!(rel(h_1, h_0) <= 0.01, "crest {h_1} against {h_0}");
 }
 
 /// The start-up state, before the march has done anything, carries `fem`'s similarity flow

@@ -147,7 +147,7 @@ pub fn run(app: &App, args: &ReproduceArgs) -> AppResult<()> {
         .iter()
         .map(|s| {
             format!(
-                "{}: a batch solver (about a second per angle), shown with --solver {}",
+                "{}: a batch solver (seconds to tens of seconds per angle), shown with --solver {}",
                 s.name(),
                 s.name()
             )
