@@ -178,6 +178,15 @@ fn converges_across_its_range_with_the_energy_balanced() {
             .unwrap_or_else(|e| panic!("{geometry} {beta}°: {e}"));
         let v = &r.diagnostics.values;
         assert_eq!(v["nonlinear"], 1.0, "{geometry} {beta}°");
+        // The scenario's own mesh converges, except where the next finer one is documented
+        // to step in (the wedge's 10°, whose first keel element folds, and 55°): a stall
+        // elsewhere (the steep angles on meshes graded for thin jets) is a regression.
+        let rescued = geometry == "planar" && (beta == 10.0 || beta == 55.0);
+        assert_eq!(
+            v["mesh_refined"],
+            if rescued { 1.0 } else { 0.0 },
+            "{geometry} {beta}°: mesh_refined"
+        );
         assert!(r.diagnostics.residual.unwrap() < 1e-4, "{geometry} {beta}°");
         let e = v["energy_balance"];
         assert!(e.abs() < 5e-3, "{geometry} {beta}°: energy balance {e:+.4}");

@@ -24,7 +24,8 @@ use crate::core::laplace::LaplaceSystem;
 
 use super::energy::{boundary_leak, cut_flux_fields, potential_energy, CutFlux};
 use super::potential::{
-    solve_acceleration, solve_potential, wall_loads, BodyState, FlowConstants, WallLoads,
+    solve_acceleration, solve_potential, surface_normals, wall_loads, BodyState, FlowConstants,
+    WallLoads,
 };
 use super::remesh::{Remesher, StageMesh};
 use super::MelError;
@@ -32,6 +33,27 @@ use super::MelError;
 /// |cos| of the angle between a bulk marker's ray and the surface normal below which the
 /// marker moves vertically instead (the flat outer surface seen from the keel).
 const GRAZING: f64 = 0.5;
+
+/// The line direction m of (M1) for marker i at `x` (keel-relative `rel`), whose surface
+/// normal is `nrm`: the wall's normal in the jet block (i ≥ `jet_start`), else the ray from
+/// the keel, or the vertical where that ray grazes the surface. The far end F (i = 0) slides
+/// with the frame; its entry is unused.
+fn marker_line(i: usize, jet_start: usize, rel: [f64; 2], nrm: [f64; 2], nf: [f64; 2]) -> [f64; 2] {
+    if i == 0 {
+        return [0.0, 1.0];
+    }
+    if i >= jet_start {
+        return nf;
+    }
+    let l = rel[0].hypot(rel[1]).max(1e-300);
+    let ray = [rel[0] / l, rel[1] / l];
+    // Far out the rays graze the nearly flat surface: vertical lines there.
+    if (ray[0] * nrm[0] + ray[1] * nrm[1]).abs() >= GRAZING {
+        ray
+    } else {
+        [0.0, 1.0]
+    }
+}
 
 /// Everything the march integrates.
 #[derive(Debug, Clone, PartialEq)]
@@ -122,10 +144,6 @@ pub(crate) struct Evaluation {
     pub(crate) loads: WallLoads,
     /// The fluid's velocity at the jet's end J (what leaves through the cut).
     pub(crate) u_jet: [f64; 2],
-    /// The outward normal at the markers.
-    pub(crate) normal: Vec<[f64; 2]>,
-    /// Each marker's line direction m of (M1).
-    pub(crate) lines: Vec<[f64; 2]>,
     /// φ at the keel (the bottom node of its rounding arc, on the axis), for the keel's
     /// stagnation pressure.
     pub(crate) phi_keel: f64,
@@ -203,7 +221,6 @@ impl Marcher {
         let mut dx = vec![[0.0; 2]; n];
         let mut dphi = vec![0.0; n];
         let mut dt_limit = f64::INFINITY;
-        let mut lines = vec![[0.0, 1.0]; n];
         for i in 0..n {
             let x = s.x[i];
             let rel = [x[0], x[1] + s.zeta];
@@ -213,19 +230,7 @@ impl Marcher {
                 w_f
             } else {
                 let nrm = pot.normal[i];
-                let m = if i >= stage.jet_start {
-                    nf
-                } else {
-                    let l = rel[0].hypot(rel[1]).max(1e-300);
-                    let ray = [rel[0] / l, rel[1] / l];
-                    // Far out the rays graze the nearly flat surface: vertical lines there.
-                    if (ray[0] * nrm[0] + ray[1] * nrm[1]).abs() >= GRAZING {
-                        ray
-                    } else {
-                        [0.0, 1.0]
-                    }
-                };
-                lines[i] = m;
+                let m = marker_line(i, stage.jet_start, rel, nrm, nf);
                 let mn = m[0] * nrm[0] + m[1] * nrm[1];
                 if mn.abs() < 0.05 {
                     return Err(MelError::Layout(
@@ -287,23 +292,37 @@ impl Marcher {
             potential,
             dt_limit,
             u_jet: pot.u[stage.j],
-            lines,
-            normal: pot.normal,
             stage,
             loads,
         })
     }
 
-    /// One classical RK4 step of length h from `s`, whose evaluation is `k1`; returns the
-    /// new state and its evaluation (the next step's first stage). `stage_done` is called
-    /// after each evaluation and returns false to cancel.
-    pub(crate) fn step(
+    /// The markers' line directions m of (M1) and the surface normals at state `s`, from the
+    /// geometry alone (the same as an evaluation's `lines` and `normal`, without its solves):
+    /// what the smoothing needs.
+    pub(crate) fn marker_geometry(&self, s: &State) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+        let normal = surface_normals(&s.x);
+        let jet_start = self.remesher.jet_start(s.x.len());
+        let (_, nf) = self.c.wall_axes();
+        let lines = (0..s.x.len())
+            .map(|i| {
+                let rel = [s.x[i][0], s.x[i][1] + s.zeta];
+                marker_line(i, jet_start, rel, normal[i], nf)
+            })
+            .collect();
+        (lines, normal)
+    }
+
+    /// One classical RK4 step of length h from `s`, whose evaluation is `k1`: the new state
+    /// (without its evaluation, which the caller makes after the smoothing). `stage_done` is
+    /// called after each evaluation and returns false to cancel.
+    pub(crate) fn step_state(
         &mut self,
         s: &State,
         k1: &Evaluation,
         h: f64,
         stage_done: &mut dyn FnMut() -> bool,
-    ) -> Result<(State, Evaluation), MelError> {
+    ) -> Result<State, MelError> {
         let e2 = self.evaluate(&s.advanced(&k1.rates, 0.5 * h))?;
         if !stage_done() {
             return Err(MelError::Cancelled);
@@ -320,7 +339,20 @@ impl Marcher {
             [&k1.rates, &e2.rates, &e3.rates, &e4.rates],
             [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
         );
-        let next = s.advanced(&r, h);
+        Ok(s.advanced(&r, h))
+    }
+
+    /// One classical RK4 step of length h from `s`, whose evaluation is `k1`; returns the
+    /// new state and its evaluation (the next step's first stage). `stage_done` is called
+    /// after each evaluation and returns false to cancel.
+    pub(crate) fn step(
+        &mut self,
+        s: &State,
+        k1: &Evaluation,
+        h: f64,
+        stage_done: &mut dyn FnMut() -> bool,
+    ) -> Result<(State, Evaluation), MelError> {
+        let next = self.step_state(s, k1, h, stage_done)?;
         let e = self.evaluate(&next)?;
         if !stage_done() {
             return Err(MelError::Cancelled);

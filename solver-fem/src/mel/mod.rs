@@ -251,7 +251,27 @@ impl FemTdSolver {
             let mut last_error = None;
             for _ in 0..=MAX_HALVINGS {
                 let mut stage_done = || progress.report(fraction(state.zeta));
-                match marcher.step(&state, &eval, h, &mut stage_done) {
+                // With the smoothing, the step's end is evaluated once, after it: the
+                // smoothing needs only the markers' geometry (lines and normals), not a
+                // solve (one evaluation of five saved per step; the same figures).
+                let attempt = if self.smoothing {
+                    marcher
+                        .step_state(&state, &eval, h, &mut stage_done)
+                        .and_then(|mut next| {
+                            let (lines, normal) = marcher.marker_geometry(&next);
+                            let shift = smoothing::smooth_markers(&mut next, &lines, &normal);
+                            let e = marcher.evaluate(&next)?;
+                            if !stage_done() {
+                                return Err(MelError::Cancelled);
+                            }
+                            Ok(((next, e), shift))
+                        })
+                } else {
+                    marcher
+                        .step(&state, &eval, h, &mut stage_done)
+                        .map(|r| (r, 0.0))
+                };
+                match attempt {
                     Ok(r) => {
                         result = Some(r);
                         break;
@@ -266,7 +286,7 @@ impl FemTdSolver {
                     Err(e) => return Err(to_solver_error(e, diag(&marcher, steps, &state))),
                 }
             }
-            let Some((next, next_eval)) = result else {
+            let Some(((next, next_eval), shift)) = result else {
                 let why = last_error.map_or_else(String::new, |e| format!(": {e}"));
                 return Err(failed(
                     NAME,
@@ -278,17 +298,11 @@ impl FemTdSolver {
                 ));
             };
             state = next;
-            let mut eval_next = next_eval;
             if self.smoothing {
-                let shift =
-                    smoothing::smooth_markers(&mut state, &eval_next.lines, &eval_next.normal);
                 smoothing_shift = smoothing_shift.max(shift);
                 smoothing_passes += 1;
-                eval_next = marcher
-                    .evaluate(&state)
-                    .map_err(|e| to_solver_error(e, diag(&marcher, steps, &state)))?;
             }
-            eval = eval_next;
+            eval = next_eval;
             steps += 1;
             recorder.record(&state, &eval);
         }

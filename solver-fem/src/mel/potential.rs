@@ -258,6 +258,13 @@ fn chain_tangential(x: &[[f64; 2]], phi: &[f64]) -> (Vec<[f64; 2]>, Vec<f64>) {
     (t, ds)
 }
 
+/// Outward unit normals of the free surface at the markers `x` (F to J), from its quadratic
+/// edges: the same normals as [`solve_potential`]'s, without a solve.
+pub(crate) fn surface_normals(x: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let (t, _) = chain_tangential(x, &vec![0.0; x.len()]);
+    t.iter().map(|t| [t[1], -t[0]]).collect()
+}
+
 /// The velocity of the body-scaled frame at x, w_f = U + (V/ζ)(x − x_T).
 pub(crate) fn frame_velocity(body: BodyState, x: [f64; 2]) -> [f64; 2] {
     let k = body.v / body.zeta;

@@ -83,6 +83,12 @@ impl Remesher {
         Ok((remesher, stage))
     }
 
+    /// Index of the jet block's first surface marker P₀ among `n_markers` markers (F to J),
+    /// the `jet_start` of every stage mesh of this layout.
+    pub(crate) fn jet_start(&self, n_markers: usize) -> usize {
+        n_markers.saturating_sub(1 + self.n_jet_surface)
+    }
+
     /// The mesh for the physical markers `markers` (F to J) at penetration ζ, with the kept
     /// layout, the surface nodes set to the markers, scaled to physical coordinates.
     pub(crate) fn build(&self, markers: &[[f64; 2]], zeta: f64) -> Result<StageMesh, MelError> {
