@@ -139,7 +139,7 @@ fn mesh_pool_and_cut_change_little() {
 
 /// Across its range the iteration converges to ε = 1e-4 (measured at default resolution:
 /// planar 10° in 37 on the fine mesh after the default one folds its first keel element,
-/// 12° 35, 15° 35, 25° 22, 35° 18, 45° 27, 55° 23 on the fine mesh, 60° 25, 70° 25, 75° 26,
+/// 12° 35, 15° 35, 25° 22, 35° 18, 45° 27, 50° 28, 55° 23 on the fine mesh, 60° 25, 70° 25, 75° 26,
 /// 78° 17, 81° 19 (the last two with the jet cut at 1.1 |ST|); cone 15° 37, 17.5° 43, 20°
 /// 34, 30° 17, 45° 37, 65° 29, 70° 29, 75° 21, 80° 21), and the energy balances, work =
 /// kinetic + jet, to 0.5 % everywhere (measured: planar 10° +0.11 %, 12° +0.14 %, 15°
@@ -157,6 +157,7 @@ fn converges_across_its_range_with_the_energy_balanced() {
         ("planar", 25.0),
         ("planar", 35.0),
         ("planar", 45.0),
+        ("planar", 50.0),
         ("planar", 55.0),
         ("planar", 60.0),
         ("planar", 70.0),
