@@ -34,10 +34,10 @@ use super::MelError;
 /// marker moves vertically instead (the flat outer surface seen from the keel).
 const GRAZING: f64 = 0.5;
 
-/// The line direction m of (M1) for marker i at `x` (keel-relative `rel`), whose surface
-/// normal is `nrm`: the wall's normal in the jet block (i ≥ `jet_start`), else the ray from
-/// the keel, or the vertical where that ray grazes the surface. The far end F (i = 0) slides
-/// with the frame; its entry is unused.
+/// The line direction m of (M1) for marker i at `rel` (its position relative to the keel),
+/// whose surface normal is `nrm`: the wall's normal `nf` in the jet block (i ≥ `jet_start`),
+/// else the ray from the keel, or the vertical where that ray grazes the surface. The far end
+/// F (i = 0) slides with the frame; its entry is unused.
 fn marker_line(i: usize, jet_start: usize, rel: [f64; 2], nrm: [f64; 2], nf: [f64; 2]) -> [f64; 2] {
     if i == 0 {
         return [0.0, 1.0];
@@ -298,8 +298,8 @@ impl Marcher {
     }
 
     /// The markers' line directions m of (M1) and the surface normals at state `s`, from the
-    /// geometry alone (the same as an evaluation's `lines` and `normal`, without its solves):
-    /// what the smoothing needs.
+    /// geometry alone (the same lines and normals an evaluation of `s` uses, without its
+    /// solves): what the smoothing needs.
     pub(crate) fn marker_geometry(&self, s: &State) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
         let normal = surface_normals(&s.x);
         let jet_start = self.remesher.jet_start(s.x.len());
