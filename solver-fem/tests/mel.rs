@@ -53,11 +53,7 @@ fn run(beta: f64) -> &'static (SplashReport, SplashReport) {
         (&RUN_45, FemTdSolver::with_span(0.25, 0.45))
     };
     cell.get_or_init(|| {
-        let s = scenario(beta);
-        let td = td.solve(&s, &mut NoProgress).expect("fem-td runs");
-        let nl = FemNlSolver::default()
-            .solve(&s, &mut NoProgress)
-            .expect("fem runs");
+        let (td, nl) = td_and_fem(td, &scenario(beta), &format!("{beta}°"));
         // Shown with --nocapture: what the tolerances are measured against.
         for key in ["c_over_penetration", "force_coefficient", "cp_max"] {
             let (a, b) = (value(&td, key), value(&nl, key));
@@ -87,6 +83,18 @@ fn value(r: &SplashReport, key: &str) -> f64 {
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
+}
+
+/// `td`'s run of scenario `s` and `fem`'s solution of it, (fem-td, fem); `what` names the
+/// case in a failure.
+fn td_and_fem(td: FemTdSolver, s: &Scenario, what: &str) -> (SplashReport, SplashReport) {
+    let nl = FemNlSolver::default()
+        .solve(s, &mut NoProgress)
+        .unwrap_or_else(|e| panic!("fem runs at {what}: {e}"));
+    let td = td
+        .solve(s, &mut NoProgress)
+        .unwrap_or_else(|e| panic!("fem-td runs at {what}: {e}"));
+    (td, nl)
 }
 
 /// c/(Vt), F/(ρV³t) (at the end and along the run) and C_p,max against step 1.
@@ -175,12 +183,7 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
         }
         .resolve()
         .expect("valid scenario");
-        let td = FemTdSolver::new()
-            .solve(&s, &mut NoProgress)
-            .expect("fem-td runs");
-        let nl = FemNlSolver::default()
-            .solve(&s, &mut NoProgress)
-            .expect("fem runs");
+        let (td, nl) = td_and_fem(FemTdSolver::new(), &s, &format!("{geometry} {beta}°"));
         for key in ["c_over_penetration", "force_coefficient", "cp_max"] {
             let (a, b) = (value(&td, key), value(&nl, key));
             eprintln!("{geometry} {beta}°: {key} {:+.3} %", 100.0 * (a / b - 1.0));
@@ -384,12 +387,7 @@ fn angles_without_a_start_up_are_unsupported() {
 #[test]
 fn the_start_up_has_fems_rescues() {
     let s = scenario(55.0);
-    let nl = FemNlSolver::default()
-        .solve(&s, &mut NoProgress)
-        .expect("fem runs at 55°");
-    let td = FemTdSolver::with_span(0.25, 0.3)
-        .solve(&s, &mut NoProgress)
-        .unwrap_or_else(|e| panic!("fem-td starts at 55°: {e}"));
+    let (td, nl) = td_and_fem(FemTdSolver::with_span(0.25, 0.3), &s, "55°");
     assert_eq!(value(&nl, "nonlinear"), 1.0);
     let (a, b) = (
         value(&td, "force_coefficient"),
@@ -413,12 +411,7 @@ fn the_start_up_has_fems_rescues() {
 #[test]
 fn the_keel_corner_holds_force_and_pressure_at_75_degrees() {
     let s = scenario(75.0);
-    let nl = FemNlSolver::default()
-        .solve(&s, &mut NoProgress)
-        .expect("fem runs at 75°");
-    let td = FemTdSolver::with_span(0.25, 0.26)
-        .solve(&s, &mut NoProgress)
-        .expect("fem-td runs at 75°");
+    let (td, nl) = td_and_fem(FemTdSolver::with_span(0.25, 0.26), &s, "75°");
     let h = &td.history[td.history.len() - 1];
     let cf = h.force_n / (998.0 * h.velocity_m_s.powi(2) * h.penetration_m);
     let b = value(&nl, "force_coefficient");
@@ -458,12 +451,11 @@ fn the_pointed_hands_run_at_80_degrees() {
         }
         .resolve()
         .expect("valid scenario");
-        let nl = FemNlSolver::default()
-            .solve(&s, &mut NoProgress)
-            .expect("fem runs at 80°");
-        let td = FemTdSolver::with_span(0.25, 0.3)
-            .solve(&s, &mut NoProgress)
-            .unwrap_or_else(|e| panic!("fem-td runs at 80° ({geometry}): {e}"));
+        let (td, nl) = td_and_fem(
+            FemTdSolver::with_span(0.25, 0.3),
+            &s,
+            &format!("80° ({geometry})"),
+        );
         for key in ["force_coefficient", "cp_max"] {
             let (a, b) = (value(&td, key), value(&nl, key));
             eprintln!(
