@@ -316,7 +316,7 @@ impl Marcher {
     /// One classical RK4 step of length h from `s`, whose evaluation is `k1`: the new state
     /// (without its evaluation, which the caller makes after the smoothing). `stage_done` is
     /// called after each evaluation and returns false to cancel.
-    pub(crate) fn step_state(
+    pub(crate) fn step(
         &mut self,
         s: &State,
         k1: &Evaluation,
@@ -340,23 +340,5 @@ impl Marcher {
             [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
         );
         Ok(s.advanced(&r, h))
-    }
-
-    /// One classical RK4 step of length h from `s`, whose evaluation is `k1`; returns the
-    /// new state and its evaluation (the next step's first stage). `stage_done` is called
-    /// after each evaluation and returns false to cancel.
-    pub(crate) fn step(
-        &mut self,
-        s: &State,
-        k1: &Evaluation,
-        h: f64,
-        stage_done: &mut dyn FnMut() -> bool,
-    ) -> Result<(State, Evaluation), MelError> {
-        let next = self.step_state(s, k1, h, stage_done)?;
-        let e = self.evaluate(&next)?;
-        if !stage_done() {
-            return Err(MelError::Cancelled);
-        }
-        Ok((next, e))
     }
 }

@@ -251,26 +251,24 @@ impl FemTdSolver {
             let mut last_error = None;
             for _ in 0..=MAX_HALVINGS {
                 let mut stage_done = || progress.report(fraction(state.zeta));
-                // With the smoothing, the step's end is evaluated once, after it: the
-                // smoothing needs only the markers' geometry (lines and normals), not a
-                // solve (one evaluation of five saved per step; the same figures).
-                let attempt = if self.smoothing {
+                // The step's end is evaluated once, after the smoothing: the smoothing needs
+                // only the markers' geometry (lines and normals), not a solve.
+                let attempt =
                     marcher
-                        .step_state(&state, &eval, h, &mut stage_done)
+                        .step(&state, &eval, h, &mut stage_done)
                         .and_then(|mut next| {
-                            let (lines, normal) = marcher.marker_geometry(&next);
-                            let shift = smoothing::smooth_markers(&mut next, &lines, &normal);
+                            let shift = if self.smoothing {
+                                let (lines, normal) = marcher.marker_geometry(&next);
+                                smoothing::smooth_markers(&mut next, &lines, &normal)
+                            } else {
+                                0.0
+                            };
                             let e = marcher.evaluate(&next)?;
                             if !stage_done() {
                                 return Err(MelError::Cancelled);
                             }
                             Ok(((next, e), shift))
-                        })
-                } else {
-                    marcher
-                        .step(&state, &eval, h, &mut stage_done)
-                        .map(|r| (r, 0.0))
-                };
+                        });
                 match attempt {
                     Ok(r) => {
                         result = Some(r);
