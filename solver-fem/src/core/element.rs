@@ -95,8 +95,16 @@ pub(crate) struct MappedPoint {
 /// Evaluates the map of the element with node coordinates `coords` at (ξ, η). Returns the
 /// determinant as the error when it is not positive, so the caller can name the element.
 pub(crate) fn map_point(coords: &[[f64; 2]; 8], xi: f64, eta: f64) -> Result<MappedPoint, f64> {
-    let n = shape(xi, eta);
-    let d = shape_derivatives(xi, eta);
+    map_with_basis(coords, &shape(xi, eta), &shape_derivatives(xi, eta))
+}
+
+/// The map at a reference point where the shape functions are `n` and their reference
+/// derivatives `d` (tabulated once for a quadrature rule, see [`GaussBasis`]).
+fn map_with_basis(
+    coords: &[[f64; 2]; 8],
+    n: &[f64; 8],
+    d: &[[f64; 8]; 2],
+) -> Result<MappedPoint, f64> {
     let (mut x, mut z, mut x_xi, mut x_eta, mut z_xi, mut z_eta) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for a in 0..8 {
         let [xa, za] = coords[a];
@@ -120,12 +128,38 @@ pub(crate) fn map_point(coords: &[[f64; 2]; 8], xi: f64, eta: f64) -> Result<Map
         grad[1][a] = (-x_eta * d[0][a] + x_xi * d[1][a]) * inv;
     }
     Ok(MappedPoint {
-        n,
+        n: *n,
         grad,
         x: [x, z],
         det_j,
     })
 }
+
+/// The shape functions and their reference derivatives at the 3×3 Gauss points, with the
+/// points' weights: the element matrices of every assembly use the same nine points, so the
+/// polynomials are evaluated once per run rather than once per element and point.
+struct GaussBasis {
+    points: [[f64; 2]; 9],
+    weights: [f64; 9],
+    n: [[f64; 8]; 9],
+    d: [[[f64; 8]; 2]; 9],
+}
+
+static GAUSS_3_BASIS: std::sync::LazyLock<GaussBasis> = std::sync::LazyLock::new(|| {
+    let mut b = GaussBasis {
+        points: [[0.0; 2]; 9],
+        weights: [0.0; 9],
+        n: [[0.0; 8]; 9],
+        d: [[[0.0; 8]; 2]; 9],
+    };
+    for (k, ([xi, eta], w)) in quadrature::square(quadrature::GAUSS_3).enumerate() {
+        b.points[k] = [xi, eta];
+        b.weights[k] = w;
+        b.n[k] = shape(xi, eta);
+        b.d[k] = shape_derivatives(xi, eta);
+    }
+    b
+});
 
 /// Relative Jacobian below which an element counts as degenerate: det J at some point is
 /// less than this fraction of its maximum over the element. A sound element of any
@@ -205,9 +239,18 @@ pub(crate) fn stiffness(
     weight: Weight,
 ) -> Result<[[f64; 8]; 8], FemError> {
     let mut k = [[0.0; 8]; 8];
-    for ([xi, eta], w) in quadrature::square(quadrature::GAUSS_3) {
-        let m = map_or_error(element, coords, xi, eta)?;
-        let dw = w * m.det_j * weight.at(m.x);
+    let basis = &*GAUSS_3_BASIS;
+    for q in 0..9 {
+        let m = match map_with_basis(coords, &basis.n[q], &basis.d[q]) {
+            Ok(m) => m,
+            Err(_) => {
+                let [xi, eta] = basis.points[q];
+                return Err(map_or_error(element, coords, xi, eta)
+                    .err()
+                    .unwrap_or(FemError::NonFinite("element map")));
+            }
+        };
+        let dw = basis.weights[q] * m.det_j * weight.at(m.x);
         for a in 0..8 {
             let (gxa, gza) = (m.grad[0][a] * dw, m.grad[1][a] * dw);
             for b in a..8 {
