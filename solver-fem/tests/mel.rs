@@ -226,6 +226,15 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
             balance.abs() < energy_tol,
             "{geometry} {beta}°: energy balance {balance}"
         );
+        // The water crossing the hand's edge (sheet.rs (S1)–(S2)), measured −3.8 % (20°) and
+        // −2.9 % (cone 30°); on the default mesh the 20° is −2.35 %: the thin jet's
+        // discretization, not the time step (Courant 0.5: −3.65 %) nor the smoothing.
+        let sheet = value(&td, "sheet_volume_balance_rel");
+        let sheet_tol = if geometry == "planar" { 0.05 } else { 0.04 };
+        assert!(
+            sheet.abs() < sheet_tol,
+            "{geometry} {beta}°: sheet volume balance {sheet}"
+        );
         // Momentum (energy.rs (E4)–(E6)), measured −0.27 % (20°) and +0.12 % (cone 30°).
         let momentum = value(&td, "momentum_balance_rel");
         assert!(
@@ -233,6 +242,60 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
             "{geometry} {beta}°: momentum balance {momentum}"
         );
     }
+}
+
+/// The water crossing the hand's edge (src/mel/sheet.rs) on the 30° run to the hand's edge:
+/// - the flux through the edge's station (S1), from the surface's velocity, against the
+///   volume it leaves past the station and out through the cut (S2): measured −1.25 %
+///   (−0.53 % on the default mesh); taken with the water's earth-frame velocity instead of the
+///   body-relative one it would miss by about 9 % more;
+/// - its speed against `fem`'s speed of the jet at the cut, an independent solution (in a thin
+///   jet free of pressure the water keeps its velocity): measured +1.0 %;
+/// - the thin jet runs along the wall: the water's velocity relative to the body within 4° of
+///   the wall (measured 1.9°, on the default mesh 2.2°);
+/// - the wall past the edge, where the mesh continues the wall's line, carries a small share
+///   of the force, not none (measured 1.38 %).
+#[test]
+fn the_sheet_crossing_the_hands_edge_keeps_its_volume() {
+    let (td, nl) = run(30.0);
+    let balance = value(td, "sheet_volume_balance_rel");
+    assert!(balance.abs() < 0.02, "sheet volume balance {balance}");
+    let (speed, jet) = (value(td, "sheet_speed_m_s"), value(nl, "jet_speed_m_s"));
+    assert!(
+        rel(speed, jet) < 0.02,
+        "sheet speed {speed} m/s against fem's jet {jet} m/s"
+    );
+    let v = scenario(30.0).entry_speed_m_s();
+    let angle = value(td, "sheet_angle_deg").to_radians();
+    let relative = (speed * angle.sin() + v).atan2(speed * angle.cos());
+    assert!(
+        (relative.to_degrees() - 30.0).abs() < 4.0,
+        "the sheet's velocity relative to the body at {}° to the horizontal, the wall at 30°",
+        relative.to_degrees()
+    );
+    let share = value(td, "wall_force_past_edge_rel");
+    assert!(
+        share > 1e-3 && share < 0.03,
+        "wall's force share past the edge {share}"
+    );
+    let (start, end) = (
+        value(td, "sheet_start_time_s"),
+        value(td, "sheet_end_time_s"),
+    );
+    assert!(
+        start < end && end <= value(td, "separation_time_s"),
+        "crossing from {start} to {end} s"
+    );
+    let thickness = value(td, "sheet_thickness_m");
+    assert!(thickness > 0.0 && value(td, "sheet_apex_max_m") >= value(td, "sheet_apex_m"));
+    eprintln!(
+        "30°: sheet {speed:.2} m/s (fem's jet {jet:.2}), relative {:.2}°, {:.3} mm, balance \
+         {:+.3} %, wall share past the edge {:.3} %",
+        relative.to_degrees(),
+        thickness * 1e3,
+        100.0 * balance,
+        100.0 * share
+    );
 }
 
 #[test]

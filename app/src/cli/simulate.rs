@@ -113,6 +113,21 @@ pub fn text_summary(plan: &EntryPlan, r: &SplashReport, rec: &Recommendation) ->
         "jet apex:        {}  ({JET_APEX_NOTE})\n",
         fmt_len(r.jet_apex_m)
     ));
+    // The water crossing the hand's edge (a time-domain solver that reports it).
+    if let (Some(u), Some(a), Some(d), Some(h)) = (
+        values.get("sheet_speed_m_s"),
+        values.get("sheet_angle_deg"),
+        values.get("sheet_thickness_m"),
+        values.get("sheet_apex_m"),
+    ) {
+        t.push_str(&format!(
+            "edge sheet:      {u:.1} m/s at {a:.1}° above horizontal, {:.2} mm thick (the jet \
+             crossing the hand's edge before the root, flux-weighted); ballistic apex {}, an \
+             upper bound\n",
+            d * 1e3,
+            fmt_len(*h)
+        ));
+    }
     t.push_str(&format!(
         "splashed volume: {:.3e} {}\n",
         r.splash_volume,

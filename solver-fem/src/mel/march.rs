@@ -177,6 +177,8 @@ pub(crate) struct Evaluation {
     pub(crate) loads: WallLoads,
     /// The fluid's velocity at the jet's end J (what leaves through the cut).
     pub(crate) u_jet: [f64; 2],
+    /// ∇φ at the surface markers F … J.
+    pub(crate) surface_velocity: Vec<[f64; 2]>,
     /// φ at the keel (the bottom node of its rounding arc, on the axis), for the keel's
     /// stagnation pressure.
     pub(crate) phi_keel: f64,
@@ -355,6 +357,7 @@ impl Marcher {
             far_momentum,
             dt_limit,
             u_jet: pot.u[stage.j],
+            surface_velocity: pot.u,
             stage,
             loads,
         })

@@ -11,6 +11,8 @@
 //! - [`energy`]: kinetic and potential energy, the fluxes through the jet cut.
 //! - [`startup`]: the start from the nonlinear similarity solution at a small penetration.
 //! - [`report`]: the splash report.
+//! - [`sheet`]: the water that crosses the hand's edge (the sheet's speed, angle, thickness,
+//!   apex and volume).
 //! - This module: [`FemTdSolver`] and the run from the start-up to the hand's edge.
 
 pub(crate) mod energy;
@@ -18,6 +20,7 @@ pub(crate) mod march;
 pub(crate) mod potential;
 pub(crate) mod remesh;
 pub(crate) mod report;
+pub(crate) mod sheet;
 pub(crate) mod smoothing;
 pub(crate) mod startup;
 

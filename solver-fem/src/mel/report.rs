@@ -11,6 +11,7 @@ use crate::core::quadrature::{self, GAUSS_3};
 
 use super::march::{Evaluation, State};
 use super::potential::FlowConstants;
+use super::sheet::EdgeSheet;
 use super::startup::StartUp;
 
 /// Snapshots kept over the run (at equal steps of penetration), besides the first.
@@ -189,6 +190,8 @@ pub(crate) struct Recorder {
     /// The last few recorded (t, φ_T), and dφ_T/dt at the last, for (R1).
     keel_last: Vec<(f64, f64)>,
     keel_rate: f64,
+    /// The water crossing the hand's edge.
+    sheet: EdgeSheet,
 }
 
 impl Recorder {
@@ -228,6 +231,7 @@ impl Recorder {
             start_energy_coefficients: None,
             keel_last: Vec::new(),
             keel_rate: 0.0,
+            sheet: EdgeSheet::default(),
         }
     }
 
@@ -282,6 +286,8 @@ impl Recorder {
             force_n: e.force,
             wetted_half_width_m: half_width(&self.c, s),
         });
+        self.sheet
+            .record(&self.c, s, e, self.scenario.wall_length_m());
         self.crest_max = self.crest_max.max(crest(s));
         self.root_max = self.root_max.max(root_wall_height(&self.c, s));
         // The jet leaving the cut, flown ballistically under g (also when gravity is off for
@@ -350,11 +356,19 @@ impl Recorder {
             .collect();
         let coefficients = self.coefficients(s, e);
         let start = self.start_coefficients.unwrap_or(coefficients);
-        let mut warnings = vec![
-            "flow separation at the hand's edge is not modelled: the run stops when the spray \
-             root reaches the edge (c = L cos β)"
+        let sheet = self.sheet.figures();
+        let mut warnings = vec![match &sheet {
+            Some(f) => format!(
+                "flow separation at the hand's edge is not modelled: the run stops when the spray \
+                 root reaches the edge (c = L cos β); the jet past the edge runs on along the \
+                 wall's line, where the wall carries at most {:.2} % of the force, and the sheet \
+                 figures (sheet_*) are of the water crossing the edge",
+                100.0 * f.wall_share_past_max
+            ),
+            None => "flow separation at the hand's edge is not modelled: the run stops when the \
+                     spray root reaches the edge (c = L cos β)"
                 .to_string(),
-        ];
+        }];
         if !run.edge_reached {
             warnings.push("the run was stopped before the hand's edge (a shortened span)".into());
         }
@@ -440,6 +454,23 @@ impl Recorder {
             ),
         ] {
             diagnostics.values.insert(k.to_string(), v);
+        }
+        if let Some(f) = sheet {
+            for (k, v) in [
+                ("sheet_volume", f.volume),
+                ("sheet_speed_m_s", f.speed_m_s),
+                ("sheet_speed_max_m_s", f.speed_max_m_s),
+                ("sheet_angle_deg", f.angle_deg),
+                ("sheet_thickness_m", f.thickness_m),
+                ("sheet_apex_m", f.apex_m),
+                ("sheet_apex_max_m", f.apex_max_m),
+                ("sheet_start_time_s", f.start_time_s),
+                ("sheet_end_time_s", f.end_time_s),
+                ("sheet_volume_balance_rel", f.volume_balance_rel),
+                ("wall_force_past_edge_rel", f.wall_share_past_max),
+            ] {
+                diagnostics.values.insert(k.to_string(), v);
+            }
         }
         SplashReport {
             solver: super::NAME.to_string(),
