@@ -506,7 +506,7 @@ mod tests {
         let mut sheet = EdgeSheet::default();
         assert_eq!(sheet.figures(), None);
         let q = 2.0 * Q_ALONG * delta(edge);
-        let mut add = |sheet: &mut EdgeSheet, s0: f64, t: f64| {
+        let add = |sheet: &mut EdgeSheet, s0: f64, t: f64| {
             let (state, u) = jet_state(&c, s0, t, q * t);
             let surface = Surface {
                 velocity: &u,
