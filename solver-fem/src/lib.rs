@@ -25,6 +25,7 @@
 
 pub mod bench;
 pub(crate) mod core;
+pub(crate) mod edge;
 pub(crate) mod mel;
 pub(crate) mod motion;
 mod nonlinear;

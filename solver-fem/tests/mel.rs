@@ -226,6 +226,14 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
             balance.abs() < energy_tol,
             "{geometry} {beta}°: energy balance {balance}"
         );
+        // The sheet crossing the hand's edge against fem's (measured 20°: speed −0.25 %, angle
+        // +0.1°, thickness −2.0 %, volume −2.8 %; cone 30°: +0.13 %, −0.18°, −0.2 %, −2.2 %).
+        sheets_agree(
+            &td,
+            &nl,
+            &format!("{geometry} {beta}°"),
+            [0.01, 1.0, 0.03, 0.04],
+        );
         // The water crossing the hand's edge (sheet.rs (S1)–(S2)), measured −3.8 % (20°) and
         // −2.9 % (cone 30°); on the default mesh the 20° is −2.35 %: the thin jet's
         // discretization, not the time step (Courant 0.5: −3.65 %) nor the smoothing.
@@ -244,13 +252,15 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
     }
 }
 
-/// The water crossing the hand's edge (src/mel/sheet.rs) on the 30° run to the hand's edge:
-/// - the flux through the edge's station (S1), from the surface's velocity, against the
-///   volume it leaves past the station and out through the cut (S2): measured −1.25 %
-///   (−0.53 % on the default mesh); taken with the water's earth-frame velocity instead of the
-///   body-relative one it would miss by about 9 % more;
-/// - its speed against `fem`'s speed of the jet at the cut, an independent solution (in a thin
-///   jet free of pressure the water keeps its velocity): measured +1.0 %;
+/// The water crossing the hand's edge (src/mel/sheet.rs) on the 30° run to the hand's edge,
+/// against `fem`'s sheet on the same scenario (src/nonlinear/sheet.rs: the similarity flow's
+/// jet swept by the edge's station, an independent method):
+/// - speed, angle, thickness and volume within 1 %, 1°, 2 % and 4 % (measured 0.00 %, 0.18°,
+///   −0.4 %, −2.7 %; the volume's shortfall is about the time-domain flux's own, below);
+/// - the flux through the edge's station (S1), from the surface's velocity, against the volume
+///   it leaves past the station and out through the cut (S2): measured −1.25 % (−0.53 % on the
+///   default mesh); taken with the water's earth-frame velocity instead of the body-relative
+///   one it would miss by about 9 % more;
 /// - the thin jet runs along the wall: the water's velocity relative to the body within 4° of
 ///   the wall (measured 1.9°, on the default mesh 2.2°);
 /// - the wall past the edge, where the mesh continues the wall's line, carries a small share
@@ -258,13 +268,10 @@ fn thin_jets_stay_self_similar_to_the_hands_edge() {
 #[test]
 fn the_sheet_crossing_the_hands_edge_keeps_its_volume() {
     let (td, nl) = run(30.0);
+    sheets_agree(td, nl, "30°", [0.01, 1.0, 0.02, 0.04]);
     let balance = value(td, "sheet_volume_balance_rel");
     assert!(balance.abs() < 0.02, "sheet volume balance {balance}");
-    let (speed, jet) = (value(td, "sheet_speed_m_s"), value(nl, "jet_speed_m_s"));
-    assert!(
-        rel(speed, jet) < 0.02,
-        "sheet speed {speed} m/s against fem's jet {jet} m/s"
-    );
+    let speed = value(td, "sheet_speed_m_s");
     let v = scenario(30.0).entry_speed_m_s();
     let angle = value(td, "sheet_angle_deg").to_radians();
     let relative = (speed * angle.sin() + v).atan2(speed * angle.cos());
@@ -286,16 +293,33 @@ fn the_sheet_crossing_the_hands_edge_keeps_its_volume() {
         start < end && end <= value(td, "separation_time_s"),
         "crossing from {start} to {end} s"
     );
-    let thickness = value(td, "sheet_thickness_m");
-    assert!(thickness > 0.0 && value(td, "sheet_apex_max_m") >= value(td, "sheet_apex_m"));
+    assert!(value(td, "sheet_apex_max_m") >= value(td, "sheet_apex_m"));
     eprintln!(
-        "30°: sheet {speed:.2} m/s (fem's jet {jet:.2}), relative {:.2}°, {:.3} mm, balance \
-         {:+.3} %, wall share past the edge {:.3} %",
+        "30°: relative {:.2}°, balance {:+.3} %, wall share past the edge {:.3} %",
         relative.to_degrees(),
-        thickness * 1e3,
         100.0 * balance,
         100.0 * share
     );
+}
+
+/// fem-td's sheet against fem's: speed, thickness and volume relative, the angle in degrees,
+/// within `tol` = [speed, angle, thickness, volume].
+fn sheets_agree(td: &SplashReport, nl: &SplashReport, what: &str, tol: [f64; 4]) {
+    for (key, t) in [
+        ("sheet_speed_m_s", tol[0]),
+        ("sheet_angle_deg", tol[1]),
+        ("sheet_thickness_m", tol[2]),
+        ("sheet_volume", tol[3]),
+    ] {
+        let (a, b) = (value(td, key), value(nl, key));
+        let off = if key == "sheet_angle_deg" {
+            a - b
+        } else {
+            a / b - 1.0
+        };
+        eprintln!("{what}: {key}: fem-td {a:.5e}, fem {b:.5e}, {off:+.4}");
+        assert!(off.abs() < t, "{what}: {key}: fem-td {a}, fem {b}");
+    }
 }
 
 #[test]

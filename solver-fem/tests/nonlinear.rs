@@ -542,3 +542,56 @@ fn the_added_mass_tends_to_the_generalized_wagner_one_at_small_deadrise() {
         );
     }
 }
+
+/// The edge sheet (src/nonlinear/sheet.rs): the flux of the similarity flow's jet through the
+/// hand's edge's station, from the surface velocity of (N4)–(N5), against the volume it leaves
+/// past the station (the surface's geometry) plus what went out through the cut (the cut's FEM
+/// flux, through the motion): within 3 % on the coarse mesh (measured −2.30 % at 20°, −0.14 %
+/// at 30°, +0.36 %, +0.59 %, +0.22 % at 45°, 60°, 80°, the cone at 30° −1.87 %; the thin jet's
+/// uniform profile in (S1) is what misses at the thinner jets). The water relative to the body
+/// runs along the wall (within 4°), the window lies inside the hand's entry, and the Generalized
+/// Wagner solution below the range, which has no jet along the wall, reports no sheet.
+#[test]
+fn the_edge_sheet_keeps_its_volume() {
+    for (geometry, beta) in [
+        ("planar", 20.0),
+        ("planar", 30.0),
+        ("planar", 45.0),
+        ("planar", 60.0),
+        ("planar", 80.0),
+        ("axisymmetric", 30.0),
+    ] {
+        let r = solve_at(geometry, beta, "coarse");
+        let v = &r.diagnostics.values;
+        let what = format!("{geometry} {beta}°");
+        let balance = v["sheet_volume_balance_rel"];
+        eprintln!("{what}: sheet volume balance {:+.3} %", 100.0 * balance);
+        assert!(
+            balance.abs() < 0.03,
+            "{what}: sheet volume balance {balance}"
+        );
+        let (speed, angle) = (v["sheet_speed_m_s"], v["sheet_angle_deg"].to_radians());
+        let speed_v = scenario(geometry, beta, "coarse", None).entry_speed_m_s();
+        let relative = (speed * angle.sin() + speed_v).atan2(speed * angle.cos());
+        assert!(
+            (relative.to_degrees() - beta).abs() < 4.0,
+            "{what}: the sheet's relative velocity at {}°",
+            relative.to_degrees()
+        );
+        let (start, end) = (v["sheet_start_time_s"], v["sheet_end_time_s"]);
+        assert!(
+            0.0 < start && start < end && end < r.entry_duration_s,
+            "{what}: window {start}–{end} s, entry {} s",
+            r.entry_duration_s
+        );
+        assert!(
+            v["sheet_thickness_m"] > 0.0 && v["sheet_volume"] > 0.0,
+            "{what}"
+        );
+    }
+    let gw = solve_at("planar", 5.0, "coarse");
+    assert!(
+        !gw.diagnostics.values.contains_key("sheet_speed_m_s"),
+        "the Generalized Wagner solution has no jet along the wall"
+    );
+}

@@ -456,19 +456,11 @@ impl Recorder {
             diagnostics.values.insert(k.to_string(), v);
         }
         if let Some(f) = sheet {
-            for (k, v) in [
-                ("sheet_volume", f.volume),
-                ("sheet_speed_m_s", f.speed_m_s),
-                ("sheet_speed_max_m_s", f.speed_max_m_s),
-                ("sheet_angle_deg", f.angle_deg),
-                ("sheet_thickness_m", f.thickness_m),
-                ("sheet_apex_m", f.apex_m),
-                ("sheet_apex_max_m", f.apex_max_m),
-                ("sheet_start_time_s", f.start_time_s),
-                ("sheet_end_time_s", f.end_time_s),
+            let checks = [
                 ("sheet_volume_balance_rel", f.volume_balance_rel),
                 ("wall_force_past_edge_rel", f.wall_share_past_max),
-            ] {
+            ];
+            for (k, v) in f.figures.values().into_iter().chain(checks) {
                 diagnostics.values.insert(k.to_string(), v);
             }
         }

@@ -5,16 +5,9 @@
 //! keel, before the root does. The mesh continues the wall's line past the edge (flow
 //! separation is not modelled), but the jet there is thin and nearly free of pressure: the
 //! wall's share of the force past the edge (S3) says how nearly. So what crosses the edge's
-//! station is, to that share, what leaves the hand as a free sheet. At each recorded state, on
-//! the station s = L (s the distance from the keel along the wall; the station is the line
-//! perpendicular to the wall there), between the two jet markers either side of it (linear):
-//!   δ_e the jet's thickness (the surface's distance d from the wall), z_e the surface's height,
-//!   u_e the water's velocity at the surface (earth frame), and the volume flux relative to the
-//!   body, uniform across a thin jet,
-//!     Q_e = mult (u_e − U)·e ∫₀^δ_e w dd,                                              (S1)
-//! U = (0, −V) the body's velocity, e the wall's direction, w = 1 (planar) or the radius
-//! r = s cos β + d sin β (cone), so ∫₀^δ w dd = δ s cos β + δ² sin β / 2; mult counts both
-//! sides (planar) or the turn (cone), as for every volume of the report.
+//! station is, to that share, what leaves the hand as a free sheet. At each recorded state the
+//! crossing of [`crate::edge`]: the jet's thickness δ_e, the surface's height z_e and velocity
+//! u_e, the flux relative to the body Q_e (S1) and the volume past the station V_past (S2).
 //! The sheet's figures are flux-weighted means over the crossing (speed |u_e|, elevation
 //! angle atan2(u_z, u_r), thickness δ_e, and the ballistic apex z_e + max(u_z, 0)²/(2g) of
 //! the water crossing: no air drag, no break-up, g = 9.81 m/s² also when gravity is off for
@@ -26,122 +19,23 @@
 //! reported (`sheet_start_time_s`, `sheet_end_time_s`): the volume depends on that window
 //! (coarse → default at 30°: +3.7 %), the means much less (speed −0.01 %, thickness +0.2 %).
 //!
-//! The check of (S1): the volume past the edge's station, between the wall and the jet's
-//! surface up to the cut,
-//!   V_past = mult ∫_L^{s_J} ∫₀^δ(s) w dd ds                                            (S2)
-//! (trapezoid over the markers' stations), and the volume out through the cut V_cut (the
-//! march's own integral of the cut's flux) balance the flux over the crossing:
-//! ∫Q_e dt = ΔV_past + ΔV_cut (`sheet_volume_balance_rel`, relative to ∫Q_e dt).
-//! The wall's share past the edge:
+//! The check of (S1): V_past and the volume out through the cut V_cut (the march's own
+//! integral of the cut's flux) balance the flux over the crossing: ∫Q_e dt = ΔV_past + ΔV_cut
+//! (`sheet_volume_balance_rel`, relative to ∫Q_e dt). The wall's share past the edge:
 //!   F_past / F = ∫_{s>L} p w ds / ∫ p w ds    (the wall's pressure samples, trapezoid)   (S3)
 
-use splashlab_api::GRAVITY_M_S2;
+use crate::edge::{station, SheetFigures, SheetIntegral, Station, Wall};
 
 use super::march::{Evaluation, State};
 use super::potential::{FlowConstants, WallSample};
 
-/// Wall coordinates (s, d) of x at penetration ζ: along the wall from the keel (0, −ζ), and
-/// from the wall into the water.
-fn wall_coords(c: &FlowConstants, zeta: f64, x: [f64; 2]) -> (f64, f64) {
-    let (e, nf) = c.wall_axes();
-    let rel = [x[0], x[1] + zeta];
-    (
-        rel[0] * e[0] + rel[1] * e[1],
-        rel[0] * nf[0] + rel[1] * nf[1],
-    )
-}
-
-/// ∫₀^d w dd′ across the station s (w = 1 planar, the radius for the cone).
-fn across(c: &FlowConstants, s: f64, d: f64) -> f64 {
-    if c.a == 0 {
-        d
-    } else {
-        let (sb, cb) = c.beta.sin_cos();
-        d * s * cb + 0.5 * d * d * sb
+/// The wall of the flow constants `c`.
+pub(crate) fn wall_of(c: &FlowConstants) -> Wall {
+    Wall {
+        beta: c.beta,
+        a: c.a,
+        mult: c.mult,
     }
-}
-
-/// The water crossing the edge's station at one state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Crossing {
-    /// Q_e of (S1).
-    pub(crate) flux: f64,
-    /// |u_e| and its elevation above the horizontal (outward), rad.
-    pub(crate) speed: f64,
-    pub(crate) angle: f64,
-    /// δ_e and the ballistic apex z_e + max(u_z, 0)²/(2g).
-    pub(crate) thickness: f64,
-    pub(crate) apex: f64,
-    /// V_past of (S2).
-    pub(crate) volume_past: f64,
-}
-
-/// Where the edge's station is against the jet block at one state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Station {
-    /// Past the cut: the jet has not reached the edge.
-    BeyondCut,
-    /// In the jet block.
-    InJet(Crossing),
-    /// Before the jet block's first station: the spray root's turn is at the edge.
-    AtRoot,
-}
-
-/// The edge's station `edge` (distance from the keel along the wall) against state `s`, with
-/// the surface velocity `u` at the markers and the jet block from marker `jet_start` on.
-pub(crate) fn station(
-    c: &FlowConstants,
-    s: &State,
-    u: &[[f64; 2]],
-    jet_start: usize,
-    edge: f64,
-) -> Station {
-    let n = s.x.len().min(u.len());
-    if jet_start + 1 >= n {
-        return Station::AtRoot;
-    }
-    let w: Vec<(f64, f64)> = (jet_start..n)
-        .map(|i| wall_coords(c, s.zeta, s.x[i]))
-        .collect();
-    if edge >= w[w.len() - 1].0 {
-        return Station::BeyondCut;
-    }
-    if edge < w[0].0 {
-        return Station::AtRoot;
-    }
-    let k = w
-        .partition_point(|&(si, _)| si <= edge)
-        .clamp(1, w.len() - 1);
-    let (a, b) = (w[k - 1], w[k]);
-    let t = if b.0 > a.0 {
-        (edge - a.0) / (b.0 - a.0)
-    } else {
-        0.0
-    };
-    let lerp = |p: f64, q: f64| p + t * (q - p);
-    let (i0, i1) = (jet_start + k - 1, jet_start + k);
-    let thickness = lerp(a.1, b.1);
-    let ue = [lerp(u[i0][0], u[i1][0]), lerp(u[i0][1], u[i1][1])];
-    let z_e = lerp(s.x[i0][1], s.x[i1][1]);
-    let (e, _) = c.wall_axes();
-    let relative_along = ue[0] * e[0] + (ue[1] + s.v) * e[1];
-    let flux = c.mult * relative_along * across(c, edge, thickness);
-    // (S2): from the edge to the next station, then station to station up to the cut.
-    let mut volume_past = 0.0;
-    let mut prev = (edge, across(c, edge, thickness));
-    for &(si, di) in &w[k..] {
-        let now = (si, across(c, si, di));
-        volume_past += 0.5 * (now.0 - prev.0) * (now.1 + prev.1);
-        prev = now;
-    }
-    Station::InJet(Crossing {
-        flux,
-        speed: ue[0].hypot(ue[1]),
-        angle: ue[1].atan2(ue[0]),
-        thickness,
-        apex: z_e + ue[1].max(0.0).powi(2) / (2.0 * GRAVITY_M_S2),
-        volume_past: c.mult * volume_past,
-    })
 }
 
 /// (S3): the wall's share of the force past the edge's station `edge`, from the wall's
@@ -156,7 +50,7 @@ pub(crate) fn wall_share_past(
     let mut pts: Vec<(f64, f64)> = samples
         .iter()
         .map(|w| {
-            let (sw, _) = wall_coords(c, zeta, w.x);
+            let (sw, _) = wall_of(c).coords(zeta, w.x);
             (sw, (w.p0 + w.p_per_v_dot * v_dot) * c.weight.at(w.x))
         })
         .collect();
@@ -194,39 +88,22 @@ struct Surface<'a> {
 /// The sheet over the run: accumulated at every recorded state.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(crate) struct EdgeSheet {
-    /// The previous record in the crossing: time and crossing (for the trapezoid in time).
-    last: Option<(f64, Crossing)>,
-    /// (t, V_past, V_cut) at the first and the latest record of the crossing.
-    first: Option<(f64, f64, f64)>,
-    latest: Option<(f64, f64, f64)>,
-    /// ∫Q dt and the flux-weighted integrals ∫Q|u| dt, ∫Q angle dt, ∫Q δ dt, ∫Q apex dt.
-    volume: f64,
-    speed_flux: f64,
-    angle_flux: f64,
-    thickness_flux: f64,
-    apex_flux: f64,
-    speed_max: f64,
-    apex_max: f64,
+    crossings: SheetIntegral,
+    /// (V_past, V_cut) at the first and the latest record of the crossing.
+    first: Option<(f64, f64)>,
+    latest: Option<(f64, f64)>,
     wall_share_max: f64,
     /// When the edge's station left the jet block (the root's turn at the edge).
     ended: Option<f64>,
 }
 
-/// The sheet's figures for the report.
+/// The time-domain sheet: the figures and the run's checks of them.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct SheetFigures {
-    pub(crate) volume: f64,
-    pub(crate) speed_m_s: f64,
-    pub(crate) speed_max_m_s: f64,
-    pub(crate) angle_deg: f64,
-    pub(crate) thickness_m: f64,
-    /// The parcels' ballistic apex, flux-weighted, and the highest.
-    pub(crate) apex_m: f64,
-    pub(crate) apex_max_m: f64,
-    pub(crate) start_time_s: f64,
-    pub(crate) end_time_s: f64,
+pub(crate) struct TimeDomainSheet {
+    pub(crate) figures: SheetFigures,
     /// (∫Q dt − ΔV_past − ΔV_cut)/∫Q dt.
     pub(crate) volume_balance_rel: f64,
+    /// The largest (S3) over the crossing.
     pub(crate) wall_share_past_max: f64,
 }
 
@@ -248,7 +125,8 @@ impl EdgeSheet {
         if self.ended.is_some() {
             return;
         }
-        match station(c, s, e.velocity, e.jet_start, edge) {
+        let wall = wall_of(c);
+        match station(&wall, s.zeta, s.v, &s.x, e.velocity, e.jet_start, edge) {
             Station::BeyondCut => {}
             Station::AtRoot => {
                 if self.first.is_some() {
@@ -256,21 +134,10 @@ impl EdgeSheet {
                 }
             }
             Station::InJet(now) => {
-                if let Some((t0, before)) = self.last {
-                    let h = s.t - t0;
-                    let mean = |f: &dyn Fn(&Crossing) -> f64| 0.5 * h * (f(&before) + f(&now));
-                    self.volume += mean(&|x| x.flux);
-                    self.speed_flux += mean(&|x| x.flux * x.speed);
-                    self.angle_flux += mean(&|x| x.flux * x.angle);
-                    self.thickness_flux += mean(&|x| x.flux * x.thickness);
-                    self.apex_flux += mean(&|x| x.flux * x.apex);
-                }
-                let mark = (s.t, now.volume_past, s.cut_volume);
+                self.crossings.add(s.t, now);
+                let mark = (now.volume_past, s.cut_volume);
                 self.first.get_or_insert(mark);
                 self.latest = Some(mark);
-                self.last = Some((s.t, now));
-                self.speed_max = self.speed_max.max(now.speed);
-                self.apex_max = self.apex_max.max(now.apex);
                 let share = wall_share_past(c, s.zeta, e.samples, e.v_dot, edge);
                 self.wall_share_max = self.wall_share_max.max(share);
             }
@@ -278,23 +145,13 @@ impl EdgeSheet {
     }
 
     /// The figures, or None when no water crossed the edge's station during the run.
-    pub(crate) fn figures(&self) -> Option<SheetFigures> {
+    pub(crate) fn figures(&self) -> Option<TimeDomainSheet> {
+        let figures = self.crossings.figures(self.ended)?;
         let (first, latest) = (self.first?, self.latest?);
-        if self.volume <= 0.0 {
-            return None;
-        }
-        let stored = (latest.1 - first.1) + (latest.2 - first.2);
-        Some(SheetFigures {
-            volume: self.volume,
-            speed_m_s: self.speed_flux / self.volume,
-            speed_max_m_s: self.speed_max,
-            angle_deg: (self.angle_flux / self.volume).to_degrees(),
-            thickness_m: self.thickness_flux / self.volume,
-            apex_m: self.apex_flux / self.volume,
-            apex_max_m: self.apex_max,
-            start_time_s: first.0,
-            end_time_s: self.ended.unwrap_or(latest.0),
-            volume_balance_rel: (self.volume - stored) / self.volume,
+        let stored = (latest.0 - first.0) + (latest.1 - first.1);
+        Some(TimeDomainSheet {
+            figures,
+            volume_balance_rel: (figures.volume - stored) / figures.volume,
             wall_share_past_max: self.wall_share_max,
         })
     }
@@ -304,6 +161,13 @@ impl EdgeSheet {
 mod tests {
     use super::*;
     use crate::core::Weight;
+    use crate::edge::Crossing;
+    use splashlab_api::GRAVITY_M_S2;
+
+    /// The edge's station against the test jet (its block from marker 2 on).
+    fn station_of(c: &FlowConstants, s: &State, u: &[[f64; 2]], edge: f64) -> Station {
+        station(&wall_of(c), s.zeta, s.v, &s.x, u, 2, edge)
+    }
 
     const BETA_DEG: f64 = 30.0;
     const ZETA: f64 = 0.02;
@@ -387,7 +251,7 @@ mod tests {
         let c = constants(Weight::Planar);
         let (s0, edge) = (0.05, 0.0725);
         let (state, u) = jet_state(&c, s0, 0.0, 0.0);
-        let x = crossing_of(station(&c, &state, &u, 2, edge));
+        let x = crossing_of(station_of(&c, &state, &u, edge));
         let close = |a: f64, b: f64, what: &str| {
             assert!(
                 (a - b).abs() <= 1e-12 * b.abs().max(1e-300),
@@ -400,11 +264,11 @@ mod tests {
         let past = 2.0 * (1e-3 * (s_j - edge) + 0.01 * (s_j * s_j - edge * edge));
         close(x.volume_past, past, "volume past");
         let u0 = u[0];
-        close(x.speed, u0[0].hypot(u0[1]), "speed");
-        close(x.angle, u0[1].atan2(u0[0]), "angle");
+        close(x.speed(), u0[0].hypot(u0[1]), "speed");
+        close(x.angle(), u0[1].atan2(u0[0]), "angle");
         let z_e = at(&c, edge, delta(edge))[1];
         close(
-            x.apex,
+            x.apex(),
             z_e + u0[1].max(0.0).powi(2) / (2.0 * GRAVITY_M_S2),
             "apex",
         );
@@ -418,7 +282,7 @@ mod tests {
         let c = constants(Weight::Axisymmetric);
         let (s0, edge) = (0.05, 0.0725);
         let (state, u) = jet_state(&c, s0, 0.0, 0.0);
-        let x = crossing_of(station(&c, &state, &u, 2, edge));
+        let x = crossing_of(station_of(&c, &state, &u, edge));
         let (sb, cb) = c.beta.sin_cos();
         let d = delta(edge);
         let flux = c.mult * Q_ALONG * (d * edge * cb + 0.5 * d * d * sb);
@@ -448,10 +312,10 @@ mod tests {
     fn the_edge_is_placed_against_the_cut_and_the_root() {
         let c = constants(Weight::Planar);
         let (state, u) = jet_state(&c, 0.05, 0.0, 0.0);
-        assert_eq!(station(&c, &state, &u, 2, 0.111), Station::BeyondCut);
-        assert_eq!(station(&c, &state, &u, 2, 0.049), Station::AtRoot);
+        assert_eq!(station_of(&c, &state, &u, 0.111), Station::BeyondCut);
+        assert_eq!(station_of(&c, &state, &u, 0.049), Station::AtRoot);
         assert!(matches!(
-            station(&c, &state, &u, 2, 0.05),
+            station_of(&c, &state, &u, 0.05),
             Station::InJet(_)
         ));
     }
@@ -529,20 +393,24 @@ mod tests {
         let close = |a: f64, b: f64, what: &str| {
             assert!((a - b).abs() <= 1e-9 * b.abs(), "{what}: {a} vs {b}")
         };
-        close(f.volume, q * 2e-4, "volume");
+        close(f.figures.volume, q * 2e-4, "volume");
         assert!(
             f.volume_balance_rel.abs() < 1e-9,
             "{}",
             f.volume_balance_rel
         );
-        close(f.speed_m_s, u0[0].hypot(u0[1]), "speed");
-        close(f.speed_max_m_s, u0[0].hypot(u0[1]), "largest speed");
-        close(f.angle_deg, u0[1].atan2(u0[0]).to_degrees(), "angle");
-        close(f.thickness_m, delta(edge), "thickness");
+        close(f.figures.speed_m_s, u0[0].hypot(u0[1]), "speed");
+        close(f.figures.speed_max_m_s, u0[0].hypot(u0[1]), "largest speed");
+        close(
+            f.figures.angle_deg,
+            u0[1].atan2(u0[0]).to_degrees(),
+            "angle",
+        );
+        close(f.figures.thickness_m, delta(edge), "thickness");
         let apex = at(&c, edge, delta(edge))[1] + u0[1].max(0.0).powi(2) / (2.0 * GRAVITY_M_S2);
-        close(f.apex_m, apex, "apex");
-        close(f.apex_max_m, apex, "largest apex");
-        close(f.start_time_s, 1e-4, "start");
-        close(f.end_time_s, 3.5e-4, "end");
+        close(f.figures.apex_m, apex, "apex");
+        close(f.figures.apex_max_m, apex, "largest apex");
+        close(f.figures.start_time_s, 1e-4, "start");
+        close(f.figures.end_time_s, 3.5e-4, "end");
     }
 }

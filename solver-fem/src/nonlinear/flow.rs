@@ -70,6 +70,12 @@ pub(crate) struct NonlinearFlow {
     pub(crate) cut_volume_flux: f64,
     /// The fluid's velocity ∇Φ at J (the jet leaving through the cut).
     pub(crate) jet_velocity: [f64; 2],
+    /// ∇Φ at every surface node (F to J): along the surface Φ_s = ξ·t + q (N5), across it
+    /// ξ·n (N4), exact on the converged surface.
+    pub(crate) surface_velocity: Vec<[f64; 2]>,
+    /// Index in `surface` of the jet block's first surface node P₀ (from it on the nodes lie
+    /// on the block's stations).
+    pub(crate) jet_start: usize,
     /// The unit-acceleration potential Ψ on the converged domain: Ψ = 0 on the free surface
     /// and the cut (an acceleration of the body leaves their pressure at zero), ∂Ψ/∂n = −n_η
     /// on the wall (Φ's wall condition (N2)). It gives the added mass of the body's
@@ -520,6 +526,15 @@ pub(crate) fn iterate(
             let phi_s = c[0] * t[0] + c[1] * t[1] + q[j];
             let phi_nj = c[0] * nn[0] + c[1] * nn[1];
             let jet_velocity = [phi_s * t[0] + phi_nj * nn[0], phi_s * t[1] + phi_nj * nn[1]];
+            let surface_velocity: Vec<[f64; 2]> = (0..=j)
+                .map(|i| {
+                    let (nn, xi) = (nrm[i], x[i]);
+                    let t = [-nn[1], nn[0]];
+                    let along = xi[0] * t[0] + xi[1] * t[1] + q[i];
+                    let across = xi[0] * nn[0] + xi[1] * nn[1];
+                    [along * t[0] + across * nn[0], along * t[1] + across * nn[1]]
+                })
+                .collect();
             let psi = s.solve(&load, &vec![0.0; n_nodes])?;
             if psi.iter().any(|v| !v.is_finite()) {
                 return Err(FemError::NonFinite("unit-acceleration potential").into());
@@ -529,6 +544,8 @@ pub(crate) fn iterate(
                 surface: x[..=j].to_vec(),
                 cut_volume_flux,
                 jet_velocity,
+                surface_velocity,
+                jet_start: j - 2 * p.jet_density.n_along,
                 mesh: b.mesh,
                 phi,
                 residual,

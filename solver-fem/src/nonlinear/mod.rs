@@ -13,6 +13,7 @@
 pub(crate) mod blocks;
 pub(crate) mod flow;
 pub(crate) mod mesh;
+pub(crate) mod sheet;
 pub(crate) mod wall;
 
 use std::sync::Mutex;
@@ -24,11 +25,13 @@ use splashlab_api::{
 
 use crate::similarity::{body_motion, failed, similarity_problem, wetting_iteration};
 
+use crate::edge::Wall;
 use crate::similarity::gwm::{GwmSetup, GwmSolution, WallPoint};
 use crate::similarity::jet::JetModel;
 use crate::wedge;
 use flow::{iterate, IterationError, NonlinearFlow, Problem};
 use mesh::KeelDensity;
+use sheet::edge_sheet;
 use wall::{acceleration_added_mass, wall_loads, WallLoads};
 
 /// How the similarity solution is computed.
@@ -530,11 +533,13 @@ impl splashlab_api::Solver for FemNlSolver {
         let in_range = range.is_some_and(|(lo, hi)| (lo..=hi).contains(&beta_deg));
         let mut refined = false;
         let mut momentum_defect = None;
+        let mut converged = None;
         let (flow, jet, warning) = if in_range {
             let nl = self.nonlinear_flow(scenario, &setup, &gwm, progress)?;
             refined = nl.refined;
             momentum_defect = Some(nl.loads.momentum_defect());
             let (flow, jet) = as_similarity_flow(&gwm, &nl);
+            converged = Some(nl);
             (flow, jet, None)
         } else {
             let jet = JetModel::new(
@@ -581,6 +586,24 @@ impl splashlab_api::Solver for FemNlSolver {
             .diagnostics
             .values
             .insert("nonlinear".into(), if nonlinear { 1.0 } else { 0.0 });
+        // The sheet crossing the hand's edge (the nonlinear flow's jet; the Generalized Wagner
+        // model has none along the wall).
+        if let Some(nl) = &converged {
+            let (a, mult) = wedge::weight_exponent_and_multiplier(scenario.geometry());
+            let wall = Wall {
+                beta: scenario.deadrise().radians(),
+                a,
+                mult,
+            };
+            if let Some((f, balance)) =
+                edge_sheet(&nl.flow, &wall, &entry.states, scenario.wall_length_m())
+            {
+                let check = ("sheet_volume_balance_rel", balance);
+                for (k, v) in f.values().into_iter().chain([check]) {
+                    report.diagnostics.values.insert(k.into(), v);
+                }
+            }
+        }
         if let Some(m) = momentum_defect {
             report
                 .diagnostics
@@ -840,6 +863,8 @@ mod tests {
             surface: Vec::new(),
             cut_volume_flux: 0.0,
             jet_velocity: [0.0, 0.0],
+            surface_velocity: Vec::new(),
+            jet_start: 0,
             psi: Vec::new(),
         };
         // 1 % and 4.9 % off: a converged flow.
