@@ -538,6 +538,53 @@ fn mass_sets_the_speed_loss_not_the_crest() {
     );
 }
 
+/// Where "heavier splashes more" shows during the hand's entry: in the sheet that crosses the
+/// hand's edge, not in the crest. Free fall from the 10 m platform with gravity, 30° wedge
+/// (L = 95 mm), 30 and 60 kg per metre of span, to the hand's edge. The water crossing the edge
+/// left the spray root at some instant between the start-up and the crossing, at a speed set
+/// by the body's speed then, so the ratio of the two sheets' speeds lies between the ratio of
+/// the bodies' speeds at the start-up and at the crossing's end (a sheet that did not feel the
+/// deceleration would sit at the first; measured 1.0070 < 1.0747 < 1.0863: sheets of 64.39
+/// and 69.20 m/s, ballistic apexes 33.0 and 36.4 m, +10 %), at the same thickness (1 %;
+/// measured 2.166 and 2.169 mm), while the crests agree to 0.1 % (16.310 and 16.314 mm).
+#[test]
+fn the_heavier_body_throws_a_faster_sheet_not_a_higher_crest() {
+    let run = |mass: f64| {
+        FemTdSolver::new()
+            .solve(&free_fall(mass), &mut NoProgress)
+            .expect("fem-td runs")
+    };
+    let (light, heavy) = (run(30.0), run(60.0));
+    let speed_at = |r: &SplashReport, t: f64| {
+        let h = &r.history;
+        let k = h.partition_point(|p| p.t_s < t).clamp(1, h.len() - 1);
+        let (a, b) = (&h[k - 1], &h[k]);
+        let f = ((t - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0);
+        a.velocity_m_s + f * (b.velocity_m_s - a.velocity_m_s)
+    };
+    let start = light.history[1].t_s.max(heavy.history[1].t_s);
+    let end = value(&light, "sheet_end_time_s").min(value(&heavy, "sheet_end_time_s"));
+    let ratio_at = |t: f64| speed_at(&heavy, t) / speed_at(&light, t);
+    let (low, high) = (ratio_at(start), ratio_at(end));
+    let sheets = value(&heavy, "sheet_speed_m_s") / value(&light, "sheet_speed_m_s");
+    eprintln!("body speed ratio {low:.4} … {high:.4}, sheet speed ratio {sheets:.4}");
+    assert!(
+        low < sheets && sheets < high,
+        "sheet speed ratio {sheets} outside the bodies' {low} … {high}"
+    );
+    let (d30, d60) = (
+        value(&light, "sheet_thickness_m"),
+        value(&heavy, "sheet_thickness_m"),
+    );
+    assert!(rel(d60, d30) < 0.01, "sheet thickness {d30} and {d60} m");
+    assert!(
+        rel(heavy.splash_height_m, light.splash_height_m) < 1e-3,
+        "crest 30 kg {}, 60 kg {}",
+        light.splash_height_m,
+        heavy.splash_height_m
+    );
+}
+
 #[test]
 fn cancellation_is_reported() {
     struct StopAt(usize);
