@@ -25,9 +25,12 @@ const STEPS: usize = 400;
 /// t, V and the cut jet's volume V_cut at penetration ζ, linear between the motion's states
 /// (ordered by ζ; V_cut as V_cut/ζ^{2+a}, `a` the weight's exponent).
 fn motion_at(states: &[State], zeta: f64, a: i32) -> Option<(f64, f64, f64)> {
+    if states.len() < 2 {
+        return None;
+    }
     let k = states
         .partition_point(|s| s.zeta < zeta)
-        .clamp(1, states.len().checked_sub(1)?);
+        .clamp(1, states.len() - 1);
     let (lo, hi) = (states[k - 1], states[k]);
     let f = if hi.zeta > lo.zeta {
         ((zeta - lo.zeta) / (hi.zeta - lo.zeta)).clamp(0.0, 1.0)
