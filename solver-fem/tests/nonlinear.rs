@@ -595,3 +595,45 @@ fn the_edge_sheet_keeps_its_volume() {
         "the Generalized Wagner solution has no jet along the wall"
     );
 }
+
+/// Wagner's limit of the sheet: in the thin jet the water runs along the wall at twice the
+/// spray root's speed relative to the body, 2ċ with ċ = k V/tan β (k = π/2 wedge, 4/π cone),
+/// exactly as β → 0. The edge sheet's velocity relative to the body against it (coarse,
+/// constant speed): wedge +0.35 %, +1.29 %, +3.68 % at 12°, 20°, 30° (on the default mesh
+/// +0.13 % at 10°, +0.29 %, +1.21 %, +3.64 %), cone +0.95 % and +5.08 % at 15° and 30°: the
+/// excess shrinks as β falls, as the nonlinear flow's departure from Wagner does, and the
+/// relative flow's direction meets the wall's (12.16° at 12°).
+#[test]
+fn the_edge_sheet_tends_to_wagners_jet_at_small_deadrise() {
+    let relative = |geometry: &str, beta: f64| {
+        let r = solve_at(geometry, beta, "coarse");
+        let v = &r.diagnostics.values;
+        let speed_v = scenario(geometry, beta, "coarse", None).entry_speed_m_s();
+        let (u, a) = (v["sheet_speed_m_s"], v["sheet_angle_deg"].to_radians());
+        let rel = [u * a.cos(), u * a.sin() + speed_v];
+        let k = if geometry == "planar" {
+            std::f64::consts::FRAC_PI_2
+        } else {
+            4.0 / std::f64::consts::PI
+        };
+        let c_dot = k * speed_v / beta.to_radians().tan();
+        let excess = rel[0].hypot(rel[1]) / (2.0 * c_dot) - 1.0;
+        eprintln!("{geometry} {beta}°: relative speed / 2ċ − 1 = {excess:+.5}");
+        (excess, rel[1].atan2(rel[0]).to_degrees())
+    };
+    let (e12, angle12) = relative("planar", 12.0);
+    let (e20, _) = relative("planar", 20.0);
+    let (e30, _) = relative("planar", 30.0);
+    assert!(0.0 < e12 && e12 < 5e-3, "wedge 12°: {e12}");
+    assert!(
+        e12 < e20 && e20 < e30 && e30 < 0.05,
+        "wedge: {e12}, {e20}, {e30}"
+    );
+    assert!(
+        (angle12 - 12.0).abs() < 0.5,
+        "wedge 12°: relative flow at {angle12}°"
+    );
+    let (c15, _) = relative("axisymmetric", 15.0);
+    let (c30, _) = relative("axisymmetric", 30.0);
+    assert!(0.0 < c15 && c15 < 0.015 && c15 < c30, "cone: {c15}, {c30}");
+}
