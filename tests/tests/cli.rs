@@ -231,7 +231,18 @@ fn reproduce_shows_table1_and_the_mass_comparison() {
     );
     let t = String::from_utf8_lossy(&out.stdout);
     for v in [
-        "5.0", "12.5", "25.0", "31.3", "50.0", "62.5", "100.0", "30 kg", "60 kg", "analytic",
+        "5.0",
+        "12.5",
+        "25.0",
+        "31.3",
+        "50.0",
+        "62.5",
+        "100.0",
+        "30 kg",
+        "60 kg",
+        "analytic",
+        // fem's mass finding names the sheet the hands throw off their edge.
+        "throw off their edge",
     ] {
         assert!(t.contains(v), "missing {v} in\n{t}");
     }
@@ -243,6 +254,46 @@ fn reproduce_shows_table1_and_the_mass_comparison() {
         .iter()
         .any(|h| h == "analytic_splash_percent"));
     assert_eq!(r.records().count(), 7);
+}
+
+/// The sweep's rows carry the sheet the hands throw off their edge where the solver has a jet
+/// along the wall (`fem` from 10°; the Generalized Wagner solution at 4° has none): its speed
+/// falls with β as Wagner's 2ċ ∝ 1/tan β does, and its apex is an upper bound above the hand.
+#[test]
+fn the_sweep_rows_carry_the_edge_sheet() {
+    let d = json(&[
+        "sweep",
+        "--solver",
+        "fem",
+        "--geometry",
+        "planar",
+        "--format",
+        "json",
+    ]);
+    let rows = d["rows"].as_array().expect("rows");
+    assert!(rows[0]["sheet_speed_m_s"].is_null(), "{}", rows[0]);
+    let speeds: Vec<f64> = rows[1..]
+        .iter()
+        .map(|r| r["sheet_speed_m_s"].as_f64().expect("a sheet from 10°"))
+        .collect();
+    assert!(
+        speeds.windows(2).all(|w| w[0] > w[1]) && speeds[speeds.len() - 1] > 0.0,
+        "{speeds:?}"
+    );
+    assert!(rows[1..]
+        .iter()
+        .all(|r| r["sheet_apex_m"].as_f64().is_some_and(|a| a > 0.0)));
+    let out = run(&[
+        "sweep",
+        "--solver",
+        "fem",
+        "--geometry",
+        "planar",
+        "--format",
+        "csv",
+    ]);
+    let mut r = csv::Reader::from_reader(&out.stdout[..]);
+    assert!(r.headers().unwrap().iter().any(|h| h == "sheet_speed_m_s"));
 }
 
 #[test]

@@ -123,6 +123,11 @@ pub struct SweepRow {
     /// The wetted half-width and the penetration at the end of the entry stage (the report's).
     pub final_half_width_m: f64,
     pub final_penetration_m: f64,
+    /// The sheet of water crossing the hand's edge, flux-weighted: its speed and ballistic apex
+    /// (an upper bound), where the solver reports one (a jet along the wall: `fem` in its
+    /// nonlinear range, `fem-td`).
+    pub sheet_speed_m_s: Option<f64>,
+    pub sheet_apex_m: Option<f64>,
 }
 
 /// A failure in a sweep.
@@ -397,6 +402,8 @@ pub fn sweep_held(
                 .map(|h| h.wetted_half_width_m)
                 .unwrap_or(0.0),
             final_penetration_m: final_penetration(&r),
+            sheet_speed_m_s: r.diagnostics.values.get("sheet_speed_m_s").copied(),
+            sheet_apex_m: r.diagnostics.values.get("sheet_apex_m").copied(),
         })
         .collect())
 }

@@ -325,6 +325,31 @@ fn mass_finding(solver: &str, plan: &EntryPlan, light: &[SweepRow], heavy: &[Swe
     } else {
         0.0
     };
+    // The sheet the hands throw off their edge, where the solver reports one: the angle where
+    // the two bodies' sheets differ most.
+    let sheet = light
+        .iter()
+        .zip(heavy)
+        .filter_map(|(l, h)| {
+            Some((
+                l.deadrise_deg,
+                (l.sheet_speed_m_s?, h.sheet_speed_m_s?),
+                (l.sheet_apex_m?, h.sheet_apex_m?),
+            ))
+        })
+        .filter(|(_, (l, _), _)| *l > 0.0)
+        .max_by(|a, b| (a.1 .1 / a.1 .0).total_cmp(&(b.1 .1 / b.1 .0)));
+    let sheet_text = match sheet {
+        Some((deg, (l, h), (al, ah))) => format!(
+            " The sheet of water the hands throw off their edge (the jet crossing it before the \
+             spray root gets there) feels the mass through the body's speed, at the same \
+             thickness: at {deg}°, where the two differ most, the 60 kg body's leaves at \
+             {h:.2} m/s against the 30 kg body's {l:.2} m/s ({:+.2} %), its ballistic apex (no \
+             drag, no break-up: an upper bound) {ah:.1} against {al:.1} m.",
+            (h / l - 1.0) * 100.0
+        ),
+        None => String::new(),
+    };
     format!(
         "{solver}: read at a fixed depth (the end of the hand entry, the table above) the 60 kg \
          body's crest differs from the 30 kg body's by at most {diff:+.3} %: the crest is set by \
@@ -334,7 +359,8 @@ fn mass_finding(solver: &str, plan: &EntryPlan, light: &[SweepRow], heavy: &[Swe
          instant the 60 kg entry ends), the 30 kg body is {short:+.3} % short of that depth, so \
          the heavier body's crest is about {short:+.3} % higher: that is the size of \"heavier \
          splashes more\" that deceleration during the hand entry gives. The study's finding can only come from \
-         such a fixed-time reading, or a longer, time-resolved entry than the hand contact.",
+         such a fixed-time reading, or a longer, time-resolved entry than the hand contact.\
+         {sheet_text}",
         deg = l.deadrise_deg,
         ll = change(l),
         hl = change(h),
