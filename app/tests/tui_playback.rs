@@ -295,6 +295,24 @@ fn the_keys_step_through_the_snapshots_and_clamp_at_both_ends() {
     assert!(s.edit.is_none());
 }
 
+/// The sheet the hands throw off their edge, where the report has one, is under the speed's
+/// history (which sets it): its speed at 80×24, with its angle where the box is wide enough; a
+/// report without one shows none.
+#[test]
+fn the_entry_view_shows_the_edge_sheet_under_the_speed() {
+    let mut s = batch_state(spec());
+    deliver(&mut s, td_report(3));
+    assert!(!entry_pane(&s).contains("sheet"), "{}", entry_pane(&s));
+    let mut r = td_report(3);
+    r.diagnostics.values.insert("sheet_speed_m_s".into(), 74.35);
+    r.diagnostics.values.insert("sheet_angle_deg".into(), 22.5);
+    deliver(&mut s, r);
+    let pane = entry_pane(&s);
+    assert!(pane.contains("sheet 74 m/s"), "{pane}");
+    let wide = screen(&s, 140, 40).join("\n");
+    assert!(wide.contains("edge sheet 74 m/s at 22° up"), "{wide}");
+}
+
 #[test]
 fn the_keys_work_in_the_entry_view_only_and_not_while_typing() {
     let mut s = batch_state(spec());

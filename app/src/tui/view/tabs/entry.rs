@@ -239,15 +239,34 @@ pub fn histories(frame: &mut Frame, area: Rect, state: &TuiState, theme: &Theme,
     let v_title = format!(" speed {v0:.1}→{v1:.1} m/s ");
     let f_title = format!(" peak force {} ", force_text(f_peak, unit));
     let v_min = v.iter().copied().fold(f64::INFINITY, f64::min);
-    for (data, title, lo, rect, color) in [
-        (&v, v_title, v_min, a, Color::Green),
-        (&f, f_title, 0.0, b, Color::Red),
+    // The sheet the hands throw off their edge, where the solver reports one: under the speed,
+    // which sets it, as long a label as the box takes.
+    let values = &r.diagnostics.values;
+    let sheet = match (values.get("sheet_speed_m_s"), values.get("sheet_angle_deg")) {
+        (Some(u), Some(deg)) => [
+            format!(" edge sheet {u:.0} m/s at {deg:.0}° up "),
+            format!(" sheet {u:.0} m/s at {deg:.0}° up "),
+            format!(" sheet {u:.0} m/s, {deg:.0}° up "),
+            format!(" sheet {u:.0} m/s "),
+            format!("sheet {u:.0} m/s"),
+        ]
+        .into_iter()
+        .find(|l| Line::from(l.as_str()).width() + 2 <= usize::from(a.width)),
+        _ => None,
+    };
+    for (data, title, bottom, lo, rect, color) in [
+        (&v, v_title, sheet, v_min, a, Color::Green),
+        (&f, f_title, None, 0.0, b, Color::Red),
     ] {
         let width = rect.width.saturating_sub(2) as usize;
         let bars = resample(data, width, lo);
+        let mut block = Block::bordered().title(title);
+        if let Some(text) = bottom {
+            block = block.title_bottom(text);
+        }
         frame.render_widget(
             Sparkline::default()
-                .block(Block::bordered().title(title))
+                .block(block)
                 .style(theme.fg(color))
                 .max(1000)
                 .data(bars),
