@@ -179,6 +179,8 @@ pub(crate) struct Evaluation {
     pub(crate) u_jet: [f64; 2],
     /// ∇φ at the surface markers F … J.
     pub(crate) surface_velocity: Vec<[f64; 2]>,
+    /// φ at the stage mesh's nodes.
+    pub(crate) phi: Vec<f64>,
     /// φ at the keel (the bottom node of its rounding arc, on the axis), for the keel's
     /// stagnation pressure.
     pub(crate) phi_keel: f64,
@@ -358,6 +360,7 @@ impl Marcher {
             dt_limit,
             u_jet: pot.u[stage.j],
             surface_velocity: pot.u,
+            phi: pot.phi,
             stage,
             loads,
         })

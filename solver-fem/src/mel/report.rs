@@ -7,6 +7,7 @@ use splashlab_api::{
 };
 
 use crate::core::element::{self, map_point};
+use crate::core::mesh::Mesh;
 use crate::core::quadrature::{self, GAUSS_3};
 
 use super::march::{Evaluation, State};
@@ -129,24 +130,45 @@ fn min_quality(e: &Evaluation) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Water above z = 0 in the mesh (Gauss points above the level; half domain × mult).
-fn volume_above(c: &FlowConstants, e: &Evaluation) -> f64 {
-    let mesh = &e.stage.mesh;
-    let mut v = 0.0;
+/// The water above the undisturbed level z = 0 (Gauss points above it): its volume (half domain
+/// × mult) and momentum ρ∫∇φ dV, upward (the whole body of water, half domain × mult) and
+/// outward (one side's, planar, per metre of span; the cone's radial momentum ρ∫u_r dV over
+/// the turn).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct WaterAbove {
+    volume: f64,
+    momentum_up: f64,
+    momentum_outward: f64,
+}
+
+fn water_above(c: &FlowConstants, mesh: &Mesh, phi: &[f64]) -> WaterAbove {
+    let (mut v, mut pr, mut pz) = (0.0, 0.0, 0.0);
     for k in 0..mesh.elements.len() {
         let coords = mesh.element_coords(k);
         if coords.iter().all(|x| x[1] <= 0.0) {
             continue;
         }
+        let conn = mesh.elements[k];
         for ([xi, eta], w) in quadrature::square(GAUSS_3) {
             if let Ok(m) = map_point(&coords, xi, eta) {
                 if m.x[1] > 0.0 {
-                    v += w * m.det_j * c.weight.at(m.x);
+                    let dv = w * m.det_j * c.weight.at(m.x);
+                    let grad = |d: usize| (0..8).map(|a| m.grad[d][a] * phi[conn[a]]).sum::<f64>();
+                    v += dv;
+                    pr += grad(0) * dv;
+                    pz += grad(1) * dv;
                 }
             }
         }
     }
-    c.mult * v
+    // The planar half domain is one side: its outward momentum is that side's; the cone's
+    // turn is the whole of it (mult = 2π).
+    let side = if c.a == 0 { 1.0 } else { c.mult };
+    WaterAbove {
+        volume: c.mult * v,
+        momentum_up: c.rho * c.mult * pz,
+        momentum_outward: c.rho * side * pr,
+    }
 }
 
 /// What the run adds to the recorded states.
@@ -391,7 +413,8 @@ impl Recorder {
             warnings,
             ..Diagnostics::default()
         };
-        let splash_volume = volume_above(&self.c, e) + s.cut_volume.max(0.0);
+        let above = water_above(&self.c, &e.stage.mesh, &e.phi);
+        let splash_volume = above.volume + s.cut_volume.max(0.0);
         for (k, v) in [
             ("energy_balance_rel", balance),
             ("momentum_balance_rel", momentum_balance),
@@ -412,6 +435,9 @@ impl Recorder {
             ("kinetic_energy_j", e.kinetic - k0),
             ("potential_energy_j", e.potential - p0),
             ("jet_energy_j", s.cut_energy),
+            ("water_above_volume", above.volume),
+            ("water_above_momentum_up_ns", above.momentum_up),
+            ("water_above_momentum_outward_ns", above.momentum_outward),
             ("jet_volume", s.cut_volume),
             ("boundary_leak_energy_j", s.leak_energy),
             ("start_penetration_m", self.zeta0),
@@ -475,6 +501,59 @@ impl Recorder {
             body_pressure,
             snapshots: self.snapshots,
             diagnostics,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::mesh::{uniform_nodes, BoundaryKind};
+    use crate::core::Weight;
+
+    /// The square 0 ≤ r ≤ 1, −½ ≤ z ≤ ½ (element edges on z = 0) and φ = a r + b z (a uniform
+    /// velocity (a, b)): the water above is the upper half, its volume 2 · ½ (planar, both
+    /// sides) or 2π ∫₀¹ r dr · ½ = π/2 (cone), its momentum ρ (a, b) times the volume, upward for
+    /// the whole and outward for one side (planar) or the turn (cone).
+    #[test]
+    fn the_water_above_the_level_carries_its_velocity_times_its_volume() {
+        let (a, b, rho) = (3.0, -2.0, 998.0);
+        let xs = uniform_nodes(0.0, 1.0, 4);
+        let mesh = Mesh::structured(
+            4,
+            4,
+            |i, j| [xs[i], xs[j] - 0.5],
+            |_, _| BoundaryKind::FreeSurface,
+        );
+        let phi: Vec<f64> = mesh.nodes.iter().map(|x| a * x[0] + b * x[1]).collect();
+        for (weight, ai, mult, volume, side) in [
+            (Weight::Planar, 0, 2.0, 1.0, 0.5),
+            (
+                Weight::Axisymmetric,
+                1,
+                2.0 * std::f64::consts::PI,
+                std::f64::consts::FRAC_PI_2,
+                std::f64::consts::FRAC_PI_2,
+            ),
+        ] {
+            let c = FlowConstants {
+                weight,
+                a: ai,
+                mult,
+                beta: 0.5,
+                rho,
+                g: 9.81,
+            };
+            let w = water_above(&c, &mesh, &phi);
+            let close = |x: f64, y: f64, what: &str| {
+                assert!(
+                    (x - y).abs() < 1e-12 * y.abs(),
+                    "{weight:?} {what}: {x} vs {y}"
+                )
+            };
+            close(w.volume, volume, "volume");
+            close(w.momentum_up, rho * b * volume, "upward momentum");
+            close(w.momentum_outward, rho * a * side, "outward momentum");
         }
     }
 }
