@@ -308,7 +308,10 @@ fn the_entry_view_shows_the_edge_sheet_under_the_speed() {
     r.diagnostics.values.insert("sheet_angle_deg".into(), 22.5);
     deliver(&mut s, r);
     let pane = entry_pane(&s);
-    assert!(pane.contains("sheet 74 m/s"), "{pane}");
+    assert!(
+        pane.contains("sheet 74 m/s") && !pane.contains("° up"),
+        "{pane}"
+    );
     let wide = screen(&s, 140, 40).join("\n");
     assert!(wide.contains("edge sheet 74 m/s at 22° up"), "{wide}");
 }

@@ -127,21 +127,27 @@ pub(crate) fn station(
     let (sb, cb) = wall.beta.sin_cos();
     let relative_along = velocity[0] * cb + (velocity[1] + v) * sb;
     let flux = wall.mult * relative_along * wall.across(edge, thickness);
-    // (S2): from the edge to the next station, then station to station up to the cut.
-    let mut volume_past = 0.0;
-    let mut prev = (edge, wall.across(edge, thickness));
-    for &(si, di) in &w[k..] {
-        let now = (si, wall.across(si, di));
-        volume_past += 0.5 * (now.0 - prev.0) * (now.1 + prev.1);
-        prev = now;
-    }
     Station::InJet(Crossing {
         flux,
         velocity,
         thickness,
         height: lerp(x[i0][1], x[i1][1]),
-        volume_past: wall.mult * volume_past,
+        volume_past: volume_past(wall, edge, thickness, &w[k..]),
     })
+}
+
+/// (S2): the volume between the wall and the jet's surface from the edge's station `edge`
+/// (thickness δ_e) to the cut, over the `stations` (s, d) past it, trapezoid from station to
+/// station.
+fn volume_past(wall: &Wall, edge: f64, delta_e: f64, stations: &[(f64, f64)]) -> f64 {
+    let mut v = 0.0;
+    let mut prev = (edge, wall.across(edge, delta_e));
+    for &(si, di) in stations {
+        let now = (si, wall.across(si, di));
+        v += 0.5 * (now.0 - prev.0) * (now.1 + prev.1);
+        prev = now;
+    }
+    wall.mult * v
 }
 
 /// The sheet's figures: flux-weighted means over the crossing, its volume, the largest speed
@@ -177,13 +183,16 @@ impl SheetFigures {
     }
 }
 
-/// The crossings over time: ∫Q dt and the flux-weighted integrals ∫Q|u| dt, ∫Q angle dt,
-/// ∫Q δ dt, ∫Q apex dt (trapezoid between the instants added).
+/// The crossings over time (trapezoid between the instants added): the net volume ∫Q dt, and
+/// the means weighted by the outward flux Q⁺ = max(Q, 0), ∫Q⁺|u| dt, ∫Q⁺ angle dt, ∫Q⁺ δ dt,
+/// ∫Q⁺ apex dt over ∫Q⁺ dt, so that they average what leaves the hand (at the window's end, as
+/// the flow turns into the root, Q may change sign); the largest speed and apex where Q > 0.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(crate) struct SheetIntegral {
     last: Option<(f64, Crossing)>,
     start: Option<f64>,
     volume: f64,
+    outward: f64,
     speed_flux: f64,
     angle_flux: f64,
     thickness_flux: f64,
@@ -198,35 +207,44 @@ impl SheetIntegral {
         if let Some((t0, before)) = self.last {
             let h = t - t0;
             let mean = |f: &dyn Fn(&Crossing) -> f64| 0.5 * h * (f(&before) + f(&now));
+            let out = |x: &Crossing| x.flux.max(0.0);
             self.volume += mean(&|x| x.flux);
-            self.speed_flux += mean(&|x| x.flux * x.speed());
-            self.angle_flux += mean(&|x| x.flux * x.angle());
-            self.thickness_flux += mean(&|x| x.flux * x.thickness);
-            self.apex_flux += mean(&|x| x.flux * x.apex());
+            self.outward += mean(&out);
+            self.speed_flux += mean(&|x| out(x) * x.speed());
+            self.angle_flux += mean(&|x| out(x) * x.angle());
+            self.thickness_flux += mean(&|x| out(x) * x.thickness);
+            self.apex_flux += mean(&|x| out(x) * x.apex());
         }
         self.start.get_or_insert(t);
         self.last = Some((t, now));
-        self.speed_max = self.speed_max.max(now.speed());
-        self.apex_max = self.apex_max.max(now.apex());
+        if now.flux > 0.0 {
+            self.speed_max = self.speed_max.max(now.speed());
+            self.apex_max = self.apex_max.max(now.apex());
+        }
     }
 
-    /// The figures with the crossing ended at `end` (None: at the last instant added), or None
-    /// when no water crossed.
-    pub(crate) fn figures(&self, end: Option<f64>) -> Option<SheetFigures> {
-        let (start, (last, _)) = (self.start?, self.last?);
-        if self.volume <= 0.0 {
+    /// The figures over the instants added, from the first to the last, or None when no water
+    /// left (a net volume not above 1e-9 of the outward one) or a figure is not finite.
+    pub(crate) fn figures(&self) -> Option<SheetFigures> {
+        let (start, (end, _)) = (self.start?, self.last?);
+        if !(self.outward > 0.0 && self.volume > 1e-9 * self.outward) {
             return None;
         }
-        Some(SheetFigures {
+        let figures = SheetFigures {
             volume: self.volume,
-            speed_m_s: self.speed_flux / self.volume,
+            speed_m_s: self.speed_flux / self.outward,
             speed_max_m_s: self.speed_max,
-            angle_deg: (self.angle_flux / self.volume).to_degrees(),
-            thickness_m: self.thickness_flux / self.volume,
-            apex_m: self.apex_flux / self.volume,
+            angle_deg: (self.angle_flux / self.outward).to_degrees(),
+            thickness_m: self.thickness_flux / self.outward,
+            apex_m: self.apex_flux / self.outward,
             apex_max_m: self.apex_max,
             start_time_s: start,
-            end_time_s: end.unwrap_or(last),
-        })
+            end_time_s: end,
+        };
+        figures
+            .values()
+            .iter()
+            .all(|(_, v)| v.is_finite())
+            .then_some(figures)
     }
 }

@@ -257,8 +257,11 @@ fn reproduce_shows_table1_and_the_mass_comparison() {
 }
 
 /// The sweep's rows carry the sheet the hands throw off their edge where the solver has a jet
-/// along the wall (`fem` from 10°; the Generalized Wagner solution at 4° has none): its speed
-/// falls with β as Wagner's 2ċ ∝ 1/tan β does, and its apex is an upper bound above the hand.
+/// along the wall (`fem` from 10°; the Generalized Wagner solution at 4° has none). Its speed
+/// falls with β as Wagner's 2ċ = π V/tan β (planar) does: u tan β/(π V₀) stays between 0.8 and
+/// 1 and falls with β, as the nonlinear flow departs from Wagner (measured 0.962, 0.951,
+/// 0.931, 0.891, 0.845, 0.840 at 10°–80°; the sheet's earth-frame speed, V₀ the entry speed);
+/// its ballistic apex is positive.
 #[test]
 fn the_sweep_rows_carry_the_edge_sheet() {
     let d = json(&[
@@ -272,13 +275,20 @@ fn the_sweep_rows_carry_the_edge_sheet() {
     ]);
     let rows = d["rows"].as_array().expect("rows");
     assert!(rows[0]["sheet_speed_m_s"].is_null(), "{}", rows[0]);
-    let speeds: Vec<f64> = rows[1..]
+    let v0 = d["scenario"]["entry_speed_m_s"]
+        .as_f64()
+        .expect("entry speed");
+    let wagner: Vec<f64> = rows[1..]
         .iter()
-        .map(|r| r["sheet_speed_m_s"].as_f64().expect("a sheet from 10°"))
+        .map(|r| {
+            let u = r["sheet_speed_m_s"].as_f64().expect("a sheet from 10°");
+            let beta = r["deadrise_deg"].as_f64().unwrap().to_radians();
+            u * beta.tan() / (std::f64::consts::PI * v0)
+        })
         .collect();
     assert!(
-        speeds.windows(2).all(|w| w[0] > w[1]) && speeds[speeds.len() - 1] > 0.0,
-        "{speeds:?}"
+        wagner.iter().all(|&k| 0.8 < k && k < 1.0) && wagner.windows(2).all(|w| w[0] > w[1]),
+        "{wagner:?}"
     );
     assert!(rows[1..]
         .iter()

@@ -338,12 +338,15 @@ fn mass_finding(solver: &str, plan: &EntryPlan, light: &[SweepRow], heavy: &[Swe
             ))
         })
         .filter(|(_, (l, _), _)| *l > 0.0)
-        .max_by(|a, b| (a.1 .1 / a.1 .0).total_cmp(&(b.1 .1 / b.1 .0)));
+        .max_by(|a, b| {
+            let off = |s: &(f64, f64)| (s.1 / s.0 - 1.0).abs();
+            off(&a.1).total_cmp(&off(&b.1))
+        });
     let sheet_text = match sheet {
         Some((deg, (l, h), (al, ah))) => format!(
             " The sheet of water the hands throw off their edge (the jet crossing it before the \
-             spray root gets there) feels the mass through the body's speed, at the same \
-             thickness: at {deg}°, where the two differ most, the 60 kg body's leaves at \
+             spray root gets there) feels the mass through the body's speed: at {deg}°, where \
+             the two differ most, the 60 kg body's leaves at \
              {h:.2} m/s against the 30 kg body's {l:.2} m/s ({:+.2} %), its ballistic apex (no \
              drag, no break-up: an upper bound) {ah:.1} against {al:.1} m.",
             (h / l - 1.0) * 100.0

@@ -113,7 +113,8 @@ pub fn text_summary(plan: &EntryPlan, r: &SplashReport, rec: &Recommendation) ->
         "jet apex:        {}  ({JET_APEX_NOTE})\n",
         fmt_len(r.jet_apex_m)
     ));
-    // The water crossing the hand's edge (a time-domain solver that reports it).
+    // The water crossing the hand's edge (where the solver reports it: `fem` in its nonlinear
+    // range, `fem-td`).
     if let (Some(u), Some(a), Some(d), Some(h)) = (
         values.get("sheet_speed_m_s"),
         values.get("sheet_angle_deg"),

@@ -15,9 +15,10 @@
 //! volume ∫Q_e dt. They are taken while the station lies in the jet block (where the surface
 //! is a graph over the wall): once the edge is at the block's first station the spray root's
 //! thick turn is at the edge, and what crosses there is no longer a thin sheet. So the
-//! crossing runs from the cut's passing the edge to the edge's reaching the jet block, both
-//! reported (`sheet_start_time_s`, `sheet_end_time_s`): the volume depends on that window
-//! (coarse → default at 30°: +3.7 %), the means much less (speed −0.01 %, thickness +0.2 %).
+//! crossing runs from the first recorded state with the cut past the edge to the last with the
+//! edge in the jet block, both reported (`sheet_start_time_s`, `sheet_end_time_s`): the volume
+//! depends on that window (coarse → default at 30°: +3.7 %), the means much less (speed
+//! −0.01 %, thickness +0.2 %).
 //!
 //! The check of (S1): V_past and the volume out through the cut V_cut (the march's own
 //! integral of the cut's flux) balance the flux over the crossing: ∫Q_e dt = ΔV_past + ΔV_cut
@@ -55,11 +56,12 @@ pub(crate) fn wall_share_past(
         })
         .collect();
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let (mut total, mut past) = (0.0, 0.0);
+    let (mut total, mut past, mut scale) = (0.0, 0.0, 0.0);
     for p in pts.windows(2) {
         let (a, b) = (p[0], p[1]);
         let piece = 0.5 * (b.0 - a.0) * (a.1 + b.1);
         total += piece;
+        scale += 0.5 * (b.0 - a.0) * (a.1.abs() + b.1.abs());
         if a.0 >= edge {
             past += piece;
         } else if b.0 > edge {
@@ -69,7 +71,8 @@ pub(crate) fn wall_share_past(
             past += 0.5 * (b.0 - edge) * (pe + b.1);
         }
     }
-    if total.abs() > 0.0 {
+    // No force to share (or none but round-off against ∫|p w| ds): no share.
+    if scale > 0.0 && total.abs() > 1e-9 * scale {
         past / total
     } else {
         0.0
@@ -93,7 +96,8 @@ pub(crate) struct EdgeSheet {
     first: Option<(f64, f64)>,
     latest: Option<(f64, f64)>,
     wall_share_max: f64,
-    /// When the edge's station left the jet block (the root's turn at the edge).
+    /// When the edge's station left the jet block (the root's turn at the edge): the crossing is
+    /// over.
     ended: Option<f64>,
 }
 
@@ -146,14 +150,16 @@ impl EdgeSheet {
 
     /// The figures, or None when no water crossed the edge's station during the run.
     pub(crate) fn figures(&self) -> Option<TimeDomainSheet> {
-        let figures = self.crossings.figures(self.ended)?;
+        let figures = self.crossings.figures()?;
         let (first, latest) = (self.first?, self.latest?);
         let stored = (latest.0 - first.0) + (latest.1 - first.1);
-        Some(TimeDomainSheet {
+        let sheet = TimeDomainSheet {
             figures,
             volume_balance_rel: (figures.volume - stored) / figures.volume,
             wall_share_past_max: self.wall_share_max,
-        })
+        };
+        (sheet.volume_balance_rel.is_finite() && sheet.wall_share_past_max.is_finite())
+            .then_some(sheet)
     }
 }
 
@@ -411,6 +417,10 @@ mod tests {
         close(f.figures.apex_m, apex, "apex");
         close(f.figures.apex_max_m, apex, "largest apex");
         close(f.figures.start_time_s, 1e-4, "start");
-        close(f.figures.end_time_s, 3.5e-4, "end");
+        close(
+            f.figures.end_time_s,
+            3e-4,
+            "end (the last state in the jet block)",
+        );
     }
 }

@@ -71,7 +71,8 @@ pub(crate) struct NonlinearFlow {
     /// The fluid's velocity ∇Φ at J (the jet leaving through the cut).
     pub(crate) jet_velocity: [f64; 2],
     /// ∇Φ at every surface node (F to J): along the surface Φ_s = ξ·t + q (N5), across it
-    /// ξ·n (N4), exact on the converged surface.
+    /// ξ·n (N4), on the converged surface (to the accuracy of its nodal normals, the chords'
+    /// through each node's neighbours).
     pub(crate) surface_velocity: Vec<[f64; 2]>,
     /// Index in `surface` of the jet block's first surface node P₀ (from it on the nodes lie
     /// on the block's stations).
@@ -535,6 +536,9 @@ pub(crate) fn iterate(
                     [along * t[0] + across * nn[0], along * t[1] + across * nn[1]]
                 })
                 .collect();
+            if surface_velocity.iter().flatten().any(|v| !v.is_finite()) {
+                return Err(FemError::NonFinite("surface velocity").into());
+            }
             let psi = s.solve(&load, &vec![0.0; n_nodes])?;
             if psi.iter().any(|v| !v.is_finite()) {
                 return Err(FemError::NonFinite("unit-acceleration potential").into());

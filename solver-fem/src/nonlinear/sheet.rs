@@ -62,7 +62,7 @@ pub(crate) fn edge_sheet(
     let zeta_last = states.last()?.zeta;
     // Just inside the window, so that the ends are in the jet block.
     let (zeta_a, zeta_b) = (edge / s_j * (1.0 + 1e-9), edge / s0 * (1.0 - 1e-9));
-    if !(s0 > 0.0 && zeta_a < zeta_b && zeta_b <= zeta_last * (1.0 + 1e-9)) {
+    if !(s0 > 0.0 && s_j > s0 && zeta_a < zeta_b && zeta_b <= zeta_last * (1.0 + 1e-9)) {
         return None;
     }
     let mut integral = SheetIntegral::default();
@@ -94,7 +94,8 @@ pub(crate) fn edge_sheet(
         let total = now.volume_past + cut;
         stored = Some((stored.map_or(total, |s| s.0), total));
     }
-    let figures = integral.figures(None)?;
+    let figures = integral.figures()?;
     let (first, last) = stored?;
-    Some((figures, (figures.volume - (last - first)) / figures.volume))
+    let balance = (figures.volume - (last - first)) / figures.volume;
+    balance.is_finite().then_some((figures, balance))
 }
