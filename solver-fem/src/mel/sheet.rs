@@ -324,6 +324,18 @@ mod tests {
             station_of(&c, &state, &u, 0.05),
             Station::InJet(_)
         ));
+        // A jet block of one marker, or none, has no station to interpolate on.
+        let wall = wall_of(&c);
+        let n = state.x.len();
+        for jet_start in [n - 1, n, n + 3] {
+            for edge in [0.07, 0.2] {
+                assert_eq!(
+                    station(&wall, ZETA, V, &state.x, &u, jet_start, edge),
+                    Station::AtRoot,
+                    "jet block from marker {jet_start} of {n}, edge at {edge} m"
+                );
+            }
+        }
     }
 
     fn samples(
