@@ -264,15 +264,18 @@ fn reproduce_shows_table1_and_the_mass_comparison() {
 /// its ballistic apex is positive.
 #[test]
 fn the_sweep_rows_carry_the_edge_sheet() {
-    let d = json(&[
-        "sweep",
-        "--solver",
-        "fem",
-        "--geometry",
-        "planar",
-        "--format",
-        "json",
-    ]);
+    let sweep = |format: &'static str| {
+        [
+            "sweep",
+            "--solver",
+            "fem",
+            "--geometry",
+            "planar",
+            "--format",
+            format,
+        ]
+    };
+    let d = json(&sweep("json"));
     let rows = d["rows"].as_array().expect("rows");
     assert!(rows[0]["sheet_speed_m_s"].is_null(), "{}", rows[0]);
     let v0 = d["scenario"]["entry_speed_m_s"]
@@ -293,15 +296,7 @@ fn the_sweep_rows_carry_the_edge_sheet() {
     assert!(rows[1..]
         .iter()
         .all(|r| r["sheet_apex_m"].as_f64().is_some_and(|a| a > 0.0)));
-    let out = run(&[
-        "sweep",
-        "--solver",
-        "fem",
-        "--geometry",
-        "planar",
-        "--format",
-        "csv",
-    ]);
+    let out = run(&sweep("csv"));
     let mut r = csv::Reader::from_reader(&out.stdout[..]);
     assert!(r.headers().unwrap().iter().any(|h| h == "sheet_speed_m_s"));
 }
