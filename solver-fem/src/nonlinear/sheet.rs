@@ -47,9 +47,8 @@ fn motion_at(states: &[State], zeta: f64, a: i32) -> Option<(f64, f64, f64)> {
 }
 
 /// The sheet of the converged similarity flow `flow` crossing the edge, `edge` from the keel
-/// along the wall, over the quasi-similar motion `states`; None if the crossing lies outside
-/// the motion (it always lies inside the hand's entry, which ends at ζ_end = L cos β/ξ_c with
-/// the root at the edge).
+/// along the wall, over the quasi-similar motion `states` (up to its end, ζ_end = L cos β/ξ_c
+/// with the root at the edge); None if the cut has not reached the edge by then.
 pub(crate) fn edge_sheet(
     flow: &NonlinearFlow,
     wall: &Wall,
@@ -60,9 +59,15 @@ pub(crate) fn edge_sheet(
     let (s0, _) = wall.coords(1.0, *jet.first()?);
     let (s_j, _) = wall.coords(1.0, *jet.last()?);
     let zeta_last = states.last()?.zeta;
-    // Just inside the window, so that the ends are in the jet block.
-    let (zeta_a, zeta_b) = (edge / s_j * (1.0 + 1e-9), edge / s0 * (1.0 - 1e-9));
-    if !(s0 > 0.0 && s_j > s0 && zeta_a < zeta_b && zeta_b <= zeta_last * (1.0 + 1e-9)) {
+    // Just inside the window, so that the ends are in the jet block; the window ends with the
+    // hand's entry if the edge has not reached the jet block's first station by then (steep
+    // noses, whose jet block starts near the root).
+    if !(s0 > 0.0 && s_j > s0) {
+        return None;
+    }
+    let zeta_a = edge / s_j * (1.0 + 1e-9);
+    let zeta_b = (edge / s0 * (1.0 - 1e-9)).min(zeta_last);
+    if zeta_a >= zeta_b || zeta_b.is_nan() {
         return None;
     }
     let mut integral = SheetIntegral::default();
