@@ -26,13 +26,18 @@ pub(crate) struct Wall {
     pub(crate) mult: f64,
 }
 
+/// Wall coordinates (s, d) of x for a wall of deadrise β from the keel (0, −ζ): the distance
+/// along the wall, and from the wall into the water (n_f = (sin β, −cos β)).
+pub(crate) fn wall_coords(beta: f64, zeta: f64, x: [f64; 2]) -> (f64, f64) {
+    let (sb, cb) = beta.sin_cos();
+    let rel = [x[0], x[1] + zeta];
+    (rel[0] * cb + rel[1] * sb, rel[0] * sb - rel[1] * cb)
+}
+
 impl Wall {
-    /// Wall coordinates (s, d) of x at penetration ζ: along the wall from the keel (0, −ζ),
-    /// and from the wall into the water (n_f = (sin β, −cos β)).
+    /// [`wall_coords`] of x at penetration ζ.
     pub(crate) fn coords(&self, zeta: f64, x: [f64; 2]) -> (f64, f64) {
-        let (sb, cb) = self.beta.sin_cos();
-        let rel = [x[0], x[1] + zeta];
-        (rel[0] * cb + rel[1] * sb, rel[0] * sb - rel[1] * cb)
+        wall_coords(self.beta, zeta, x)
     }
 
     /// ∫₀^d w dd′ across the station s (w = 1 planar, the radius for the cone).

@@ -42,11 +42,10 @@ fn rad(x: [f64; 2]) -> f64 {
     x[0].hypot(x[1] + 1.0)
 }
 
-/// Wall coordinates (s, d) of x: distance along the wall from T and from the wall.
+/// Wall coordinates (s, d) of x in units of Vt (the keel T at (0, −1)): distance along the
+/// wall from T and from the wall.
 fn wall_coords(beta: f64, x: [f64; 2]) -> (f64, f64) {
-    let (sb, cb) = beta.sin_cos();
-    let (dx, dy) = (x[0], x[1] + 1.0);
-    (dx * cb + dy * sb, dx * sb - dy * cb)
+    crate::edge::wall_coords(beta, 1.0, x)
 }
 
 fn from_wall(beta: f64, s: f64, d: f64) -> [f64; 2] {
