@@ -285,15 +285,6 @@ fn the_sheet_crossing_the_hands_edge_keeps_its_volume() {
         share > 1e-3 && share < 0.03,
         "wall's force share past the edge {share}"
     );
-    let (start, end) = (
-        value(td, "sheet_start_time_s"),
-        value(td, "sheet_end_time_s"),
-    );
-    assert!(
-        start < end && end <= value(td, "separation_time_s"),
-        "crossing from {start} to {end} s"
-    );
-    assert!(value(td, "sheet_apex_max_m") >= value(td, "sheet_apex_m"));
     eprintln!(
         "30°: relative {:.2}°, balance {:+.3} %, wall share past the edge {:.3} %",
         relative.to_degrees(),

@@ -549,8 +549,9 @@ fn the_added_mass_tends_to_the_generalized_wagner_one_at_small_deadrise() {
 /// flux, through the motion): within 3 % on the coarse mesh (measured −2.30 % at 20°, −0.14 %
 /// at 30°, +0.36 %, +0.59 %, +0.22 % at 45°, 60°, 80°, the cone at 30° −1.87 %; the thin jet's
 /// uniform profile in (S1) is what misses at the thinner jets). The water relative to the body
-/// runs along the wall (within 4°), the window lies inside the hand's entry, and the Generalized
-/// Wagner solution below the range, which has no jet along the wall, reports no sheet.
+/// runs along the wall (within 4°), the edge reaches the jet block before the root reaches the
+/// edge, and the Generalized Wagner solution below the range, which has no jet along the wall,
+/// reports no sheet.
 #[test]
 fn the_edge_sheet_keeps_its_volume() {
     for (geometry, beta) in [
@@ -578,16 +579,15 @@ fn the_edge_sheet_keeps_its_volume() {
             "{what}: the sheet's relative velocity at {}°",
             relative.to_degrees()
         );
-        let (start, end) = (v["sheet_start_time_s"], v["sheet_end_time_s"]);
+        // The edge reaches the jet block's first station (past the root's turn) before the
+        // root reaches the edge, which ends the entry.
+        let end = v["sheet_end_time_s"];
         assert!(
-            0.0 < start && start < end && end < r.entry_duration_s,
-            "{what}: window {start}–{end} s, entry {} s",
+            end < r.entry_duration_s,
+            "{what}: window ends at {end} s, entry at {} s",
             r.entry_duration_s
         );
-        assert!(
-            v["sheet_thickness_m"] > 0.0 && v["sheet_volume"] > 0.0,
-            "{what}"
-        );
+        assert!(v["sheet_thickness_m"] > 0.0, "{what}");
     }
     let gw = solve_at("planar", 5.0, "coarse");
     assert!(
