@@ -8,9 +8,9 @@
 //! station is, to that share, what leaves the hand as a free sheet. At each recorded state the
 //! crossing of [`crate::edge`]: the jet's thickness δ_e, the surface's height z_e and velocity
 //! u_e, the flux relative to the body Q_e (S1) and the volume past the station V_past (S2).
-//! The sheet's figures are flux-weighted means over the crossing (speed |u_e|, elevation
-//! angle atan2(u_z, u_r), thickness δ_e, and the ballistic apex z_e + max(u_z, 0)²/(2g) of
-//! the water crossing: no air drag, no break-up, g = 9.81 m/s² also when gravity is off for
+//! The sheet's figures are means over the crossing weighted by the outward flux (speed |u_e|,
+//! elevation angle atan2(u_z, u_r), thickness δ_e, and the ballistic apex z_e + max(u_z, 0)²/(2g)
+//! of the water crossing: no air drag, no break-up, g = 9.81 m/s² also when gravity is off for
 //! the entry, so an upper bound, like the cut jet's apex; also its largest value), and its
 //! volume ∫Q_e dt. They are taken while the station lies in the jet block (where the surface
 //! is a graph over the wall): once the edge is at the block's first station the spray root's
