@@ -376,6 +376,28 @@ mod tests {
         assert!((share - expect).abs() < 1e-12, "{share} vs {expect}");
     }
 
+    /// No sheet where no water leaves: a crossing whose flux is nil, or runs back toward the
+    /// root (the net volume not positive), gives no figures.
+    #[test]
+    fn water_that_does_not_leave_makes_no_sheet() {
+        let c = constants(Weight::Planar);
+        let (state, u) = jet_state(&c, 0.05, 0.0, 0.0);
+        let crossing = crossing_of(station_of(&c, &state, &u, 0.0725));
+        for flux in [0.0, -crossing.flux] {
+            let mut integral = SheetIntegral::default();
+            for t in [0.0, 1e-4, 2e-4] {
+                integral.add(t, Crossing { flux, ..crossing });
+            }
+            assert_eq!(integral.figures(), None, "flux {flux}");
+        }
+        // Out and back again, the net volume nil: none either.
+        let mut integral = SheetIntegral::default();
+        for (t, flux) in [(0.0, crossing.flux), (1e-4, 0.0), (2e-4, -crossing.flux)] {
+            integral.add(t, Crossing { flux, ..crossing });
+        }
+        assert_eq!(integral.figures(), None);
+    }
+
     /// The sheet over a run: a jet that crosses the edge at a steady flux Q for 0.2 ms while the
     /// cut takes Q away (the volume past the edge unchanged): volume 0.2 ms × Q, the balance
     /// zero, the means the crossing's own; the state where the edge is short of the jet block
